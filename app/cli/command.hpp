@@ -1,0 +1,52 @@
+// The vizir-cli subcommand registry and argument parsing. Each subcommand lives in its own file
+// and registers itself with a static `CommandRegistration`.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace vizir::cli {
+
+/// Parsed command line of one subcommand: positionals and `--key value` / `--flag` options.
+class Args {
+ public:
+  /// Parses argv after the subcommand name. `value_options` take a value, `flag_options` none;
+  /// anything else starting with `--` is an InputError naming it.
+  Args(const std::vector<std::string>& argv, const std::set<std::string>& value_options,
+       const std::set<std::string>& flag_options);
+
+  const std::vector<std::string>& positional() const { return positional_; }
+  bool has(const std::string& key) const { return values_.count(key) > 0 || flags_.count(key) > 0; }
+  std::optional<std::string> value(const std::string& key) const;
+  std::string require(const std::string& key) const;  ///< InputError if missing
+  /// Number option: InputError naming the option if it is not a finite number or out of range.
+  double number(const std::string& key, double fallback, double min_value, double max_value) const;
+  int integer(const std::string& key, int fallback, int min_value, int max_value) const;
+
+ private:
+  std::vector<std::string> positional_;
+  std::map<std::string, std::string> values_;
+  std::set<std::string> flags_;
+};
+
+struct Command {
+  std::string name;
+  std::string summary;  ///< one line for `vizir-cli --help`
+  std::string usage;    ///< full text for `vizir-cli NAME --help`
+  std::function<int(const std::vector<std::string>& argv)> run;
+};
+
+std::map<std::string, Command>& commandRegistry();
+
+struct CommandRegistration {
+  explicit CommandRegistration(Command c) { commandRegistry()[c.name] = std::move(c); }
+};
+
+/// True when stderr is a terminal (progress is shown only then).
+bool stderrIsTerminal();
+
+}  // namespace vizir::cli

@@ -1,0 +1,34 @@
+// Atomic output: everything is written to a temporary file beside the target and renamed over it
+// only when complete, so a crash or an error never leaves a half-written file (interfaces.md).
+#pragma once
+
+#include <fstream>
+#include <string>
+
+namespace vizir {
+
+/// Writes `content` to `path` atomically (temp file + fsync + rename). Throws std::runtime_error
+/// naming the path on failure; the target is then untouched.
+void writeFileAtomic(const std::string& path, const std::string& content);
+
+/// A stream to `path` that appears under that name only on commit(); destroyed without commit()
+/// (an exception, a cancel) it removes its temporary file and leaves any old target untouched.
+class AtomicOutputFile {
+ public:
+  explicit AtomicOutputFile(std::string path);
+  ~AtomicOutputFile();
+  AtomicOutputFile(const AtomicOutputFile&) = delete;
+  AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
+
+  std::ostream& stream() { return out_; }
+  void commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string tmp_path_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+}  // namespace vizir

@@ -1,0 +1,152 @@
+// The mission: plain data mirroring the scenario file of spec/interfaces.md, key for key.
+// Units are those of the file and are carried in every name (`altitude_km`, `roll_deg`);
+// physics code converts to SI radians/metres where it reads these fields. Keeping the file's
+// units here makes load -> save -> load exact (no deg->rad->deg rounding).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vizir {
+
+using Vec3d = std::array<double, 3>;
+using Mat3d = std::array<std::array<double, 3>, 3>;
+
+/// Geodetic point, latitude then longitude (GeographicLib order), degrees.
+struct LatLonDeg {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+};
+
+enum class EllipsoidKind { Wgs84, Krasovsky };
+
+enum class OrbitKind { Circular, Keplerian, SunSynchronous };
+
+/// Orbit at the scenario epoch. Angles are referred to ECI (GCRF): `raan_deg` is the right
+/// ascension of the ascending node, not its Greenwich longitude.
+struct OrbitSpec {
+  OrbitKind kind = OrbitKind::Circular;
+  // circular and sun_synchronous
+  double altitude_km = 600.0;
+  double arg_latitude_deg = 0.0;
+  // circular and keplerian
+  double inclination_deg = 97.8;
+  double raan_deg = 0.0;
+  // keplerian
+  double a_km = 6978.137;
+  double e = 0.0;
+  double arg_perigee_deg = 0.0;
+  double true_anomaly_deg = 0.0;
+  // sun_synchronous: local time of the ascending node, hours
+  double ltan_h = 10.5;
+  // "perturbations": ["j2"] (default) or [] for two-body
+  bool j2 = true;
+};
+
+/// A working part of a detector array in the focal plane (002 §1.3): centre (x, z), half-length
+/// along z (the array's rows run across the image motion), optional compensation zones (002 §4.2).
+struct DetectorArraySpec {
+  double x_mm = 0.0;
+  double z_mm = 0.0;
+  double half_length_mm = 72.9;
+  int zones = 1;
+  std::string name;
+};
+
+struct CameraSpec {
+  double focal_length_m = 6.0;
+  double image_speed_mm_s = 50.0;  ///< required longitudinal image speed V*, a magnitude
+  double pixel_um = 9.0;
+  int tdi_stages = 128;
+  std::vector<DetectorArraySpec> arrays{DetectorArraySpec{}};
+  std::array<double, 4> mount_quat_cam_from_body{1.0, 0.0, 0.0, 0.0};  ///< (w, x, y, z)
+};
+
+struct WheelsSpec {
+  std::vector<Vec3d> axes_body;  ///< unit spin axes in body axes
+  double max_torque_N_m = 1e-3;
+  double max_momentum_N_m_s = 0.05;
+};
+
+struct DragSpec {
+  double area_m2 = 0.1;
+  double cd = 2.2;
+  Vec3d cp_offset_m{0.0, 0.0, 0.0};  ///< centre of pressure from the centre of mass, body axes
+};
+
+struct SpacecraftSpec {
+  Mat3d inertia_kg_m2{{{0.7, 0.002, 0.005}, {0.002, 0.579, 0.009}, {0.005, 0.009, 0.5}}};
+  double max_torque_N_m = 1e-3;
+  double min_torque_N_m = 0.0;
+  std::optional<double> max_rate_deg_s;
+  std::optional<WheelsSpec> wheels;
+  std::optional<DragSpec> drag;
+  Vec3d residual_dipole_A_m2{0.0, 0.0, 0.0};
+};
+
+struct ControllerSpec {
+  std::string kind = "pd_lyapunov";
+  std::optional<double> k_a_N_m;
+  std::optional<double> k_w_N_m_s;
+  std::optional<double> bandwidth_hz;
+  std::optional<double> damping;
+  double period_s = 0.1;
+};
+
+struct DisturbancesSpec {
+  bool gravity_gradient = true;
+  bool aerodynamic = true;
+  bool magnetic = false;
+  Mat3d inertia_error_kg_m2{};  ///< what the controller does not know; zero by default
+};
+
+struct SimulationSpec {
+  double step_s = 0.01;
+  Vec3d initial_attitude_error_deg{0.0, 0.0, 0.0};
+  Vec3d initial_rate_error_deg_s{0.0, 0.0, 0.0};
+};
+
+enum class RouteKind { Track, Orthodromic, Curve, Area, Stereo };
+
+/// Guidance laws (interfaces.md): track routes take zero_pitch, alignment (default), optimal;
+/// path-following routes take route_following (default) or optimal.
+enum class LawKind { ZeroPitch, Alignment, Optimal, RouteFollowing };
+
+struct RouteSpec {
+  RouteKind kind = RouteKind::Track;
+  LawKind law = LawKind::Alignment;
+  double start_s = 0.0;
+  std::optional<double> duration_s;
+  std::string name;
+  int reference_array = 0;
+  // track
+  double start_roll_deg = 0.0;
+  double start_pitch_deg = 0.0;
+  std::optional<double> start_yaw_deg;
+  // orthodromic, curve
+  std::vector<LatLonDeg> points_deg;
+  double height_m = 0.0;
+  // area
+  std::vector<LatLonDeg> polygon_deg;
+  double strip_overlap = 0.1;
+  // stereo
+  LatLonDeg target_deg;
+  double convergence_deg = 20.0;
+};
+
+struct Mission {
+  std::string format = "vizir-scenario/1";
+  std::string epoch_utc = "2026-03-20T10:00:00Z";
+  EllipsoidKind ellipsoid = EllipsoidKind::Wgs84;
+  OrbitSpec orbit;
+  CameraSpec camera;
+  SpacecraftSpec spacecraft;
+  ControllerSpec controller;
+  DisturbancesSpec disturbances;
+  SimulationSpec simulation;
+  std::vector<RouteSpec> routes;
+};
+
+}  // namespace vizir

@@ -1,0 +1,42 @@
+// Scenario file <-> Mission (spec/interfaces.md "Scenario file"). Every error names the file, the
+// JSON path (RFC 6901 pointer) and what is wrong:
+//   mission.json: /routes/2/points_deg/0: latitude 91 is outside [-90, 90]
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/mission/mission.hpp"
+#include "core/util/errors.hpp"
+
+namespace vizir {
+
+/// All problems found in one scenario, each a full "file: /path: message" line.
+class ScenarioError : public InputError {
+ public:
+  explicit ScenarioError(std::vector<std::string> messages);
+  const std::vector<std::string>& messages() const { return messages_; }
+
+ private:
+  std::vector<std::string> messages_;
+};
+
+/// Parses and validates scenario text. `file_label` prefixes every message. Omitted keys take
+/// the defaults of interfaces.md. Throws ScenarioError listing every problem found.
+Mission parseMission(const std::string& text, const std::string& file_label);
+
+/// Reads and parses a file; an unreadable or empty file is a ScenarioError too.
+Mission loadMission(const std::string& path);
+
+/// Canonical JSON text (2-space indent, every key written, stable order): parseMission of it
+/// gives back an identical Mission, and serialising that gives identical text.
+std::string missionToJson(const Mission& m);
+
+/// Writes missionToJson(m) to `path` atomically (temp file + rename).
+void saveMission(const Mission& m, const std::string& path);
+
+/// Validates a Mission built in memory (the GUI's edits) with the same rules and messages as
+/// parseMission; returns the messages (empty when valid).
+std::vector<std::string> validateMission(const Mission& m, const std::string& file_label);
+
+}  // namespace vizir

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs (only what is missing) every Debian 12 package Vizir needs, then configures and builds.
+# Idempotent. Usage: scripts/setup.sh [--no-gui] [--no-build]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+gui=ON; build=1
+for a in "$@"; do
+  case "$a" in
+    --no-gui) gui=OFF ;;
+    --no-build) build=0 ;;
+    *) echo "setup.sh: unknown option $a" >&2; exit 2 ;;
+  esac
+done
+
+core_pkgs=(build-essential cmake ninja-build ccache pkg-config git
+           libeigen3-dev libgeographiclib-dev liberfa-dev nlohmann-json3-dev
+           libgtest-dev libgmock-dev googletest libbenchmark-dev librapidcheck-dev clang)
+gui_pkgs=(qt6-base-dev qt6-base-private-dev qt6-3d-dev libqt6opengl6-dev qt6-charts-dev
+          libosmesa6-dev libgl-dev xvfb xauth xplanet-images fonts-dejavu-core
+          libxkbcommon-dev libfontconfig-dev)
+pkgs=("${core_pkgs[@]}")
+[ "$gui" = ON ] && pkgs+=("${gui_pkgs[@]}")
+
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup.sh: installing ${missing[*]}" >&2
+  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd=sudo
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo_cmd apt-get update -qq
+  $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+[ "$build" = 1 ] || exit 0
+builddir=build
+cmake -S . -B "$builddir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIZIR_GUI="$gui" \
+      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
+cmake --build "$builddir" -j "$(nproc)"

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit and property tests of core/: every tests/core/**/*.cpp goes into one executable.
+file(GLOB_RECURSE VIZIR_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(vizir_core_tests ${VIZIR_CORE_TEST_SOURCES})
+target_link_libraries(vizir_core_tests PRIVATE vizir_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(vizir_core_tests PRIVATE
+  VIZIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VIZIR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+find_package(rapidcheck QUIET)
+if(rapidcheck_FOUND)
+  target_link_libraries(vizir_core_tests PRIVATE rapidcheck)
+  target_compile_definitions(vizir_core_tests PRIVATE VIZIR_HAVE_RAPIDCHECK=1)
+endif()
+gtest_discover_tests(vizir_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+add_subdirectory(app)
+add_subdirectory(bench)
+if(VIZIR_GUI)
+  add_subdirectory(ui)
+endif()

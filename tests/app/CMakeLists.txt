@@ -1,0 +1,8 @@
+# Tests of the command-line tools through ctest: exit codes, messages, output files.
+# Each tests/app/*.cmake file adds its own tests; they get VIZIR_CLI and data paths.
+set(VIZIR_CLI $<TARGET_FILE:vizir-cli>)
+set(VIZIR_TEST_DATA ${PROJECT_SOURCE_DIR}/tests/data)
+file(GLOB VIZIR_CLI_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(f ${VIZIR_CLI_TEST_FILES})
+  include(${f})
+endforeach()

@@ -1,0 +1,10 @@
+# Google Benchmark programs (not run by ctest; see README "Performance").
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB VIZIR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  if(VIZIR_BENCH_SOURCES)
+    add_executable(vizir_bench ${VIZIR_BENCH_SOURCES})
+    target_link_libraries(vizir_bench PRIVATE vizir_core benchmark::benchmark benchmark::benchmark_main)
+    target_compile_definitions(vizir_bench PRIVATE VIZIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+endif()

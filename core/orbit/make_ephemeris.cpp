@@ -1,0 +1,26 @@
+#include "core/orbit/make_ephemeris.hpp"
+
+#include <erfa.h>
+
+#include "core/earth/constants.hpp"
+#include "core/orbit/initial_state.hpp"
+#include "core/orbit/kepler_ephemeris.hpp"
+#include "core/orbit/numerical_ephemeris.hpp"
+
+namespace vizir {
+
+Eigen::Vector3d earthPoleEci(const JulianDate2& tt) {
+  double rc2i[3][3];
+  eraC2i06a(tt.jd1, tt.jd2, rc2i);
+  return Eigen::Vector3d(rc2i[2][0], rc2i[2][1], rc2i[2][2]).normalized();
+}
+
+std::unique_ptr<Ephemeris> makeEphemeris(const OrbitSpec& spec, const MissionClock& clock,
+                                         double t0_s, double t1_s, EllipsoidKind ellipsoid) {
+  const StateEci s0 = initialStateEci(spec, clock, ellipsoid);
+  if (!spec.j2) return std::make_unique<KeplerEphemeris>(s0, 0.0, kEarthMu_m3_s2);
+  GravityJ2 g{kEarthMu_m3_s2, kEarthJ2, kEarthJ2Radius_m, earthPoleEci(clock.tt(0.0))};
+  return std::make_unique<NumericalEphemeris>(s0, g, t0_s, t1_s);
+}
+
+}  // namespace vizir

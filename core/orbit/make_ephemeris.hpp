@@ -1,0 +1,22 @@
+// The mission's ephemeris from its OrbitSpec: NumericalEphemeris with J2 about the CIP of the
+// epoch when spec.j2 (the default "perturbations": ["j2"]), else the analytic KeplerEphemeris.
+#pragma once
+
+#include <memory>
+
+#include "core/mission/mission.hpp"
+#include "core/orbit/ephemeris.hpp"
+#include "core/time/time_scales.hpp"
+
+namespace vizir {
+
+/// [t0_s, t1_s]: the span the caller will sample (the J2 integrator covers it plus 60 s each
+/// side; the Kepler ephemeris is valid everywhere).
+std::unique_ptr<Ephemeris> makeEphemeris(const OrbitSpec& spec, const MissionClock& clock,
+                                         double t0_s, double t1_s,
+                                         EllipsoidKind ellipsoid = EllipsoidKind::Wgs84);
+
+/// The Earth's rotation pole (CIP) in GCRF at TT: the third row of eraC2i06a's matrix.
+Eigen::Vector3d earthPoleEci(const JulianDate2& tt);
+
+}  // namespace vizir

@@ -81,6 +81,7 @@ struct SpacecraftSpec {
   double max_torque_N_m = 1e-3;
   double min_torque_N_m = 0.0;
   std::optional<double> max_rate_deg_s;
+  double max_off_nadir_deg = 60.0;  ///< field of regard: the largest boresight angle from nadir
   std::optional<WheelsSpec> wheels;
   std::optional<DragSpec> drag;
   Vec3d residual_dipole_A_m2{0.0, 0.0, 0.0};

@@ -1,0 +1,32 @@
+// One interface for every guidance law: the camera attitude relative to the Earth as a function
+// of time. Rates and accelerations are not the law's business: sampleLaw() differentiates the
+// attitude (5-point stencils, error ~1e-14 rad/s) at nodes and joins the nodes into a C2
+// AttitudeTrack, so that the rate and acceleration published are exactly those of the attitude
+// published (001: Lambda' = Lambda o w / 2 holds along the track by construction).
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "core/guidance/attitude_track.hpp"
+
+namespace vizir {
+
+class AttitudeLaw {
+ public:
+  virtual ~AttitudeLaw() = default;
+  /// Camera attitude relative to ECEF. Valid on [validFrom_s(), validTo_s()], which covers the
+  /// route with a margin for the differentiation stencils. Throws NoSolutionError where the
+  /// geometry has no answer (the sight misses the Earth, the route leaves the field of regard).
+  virtual Eigen::Quaterniond q_cam_from_ecef(double t_s) const = 0;
+  virtual double validFrom_s() const = 0;
+  virtual double validTo_s() const = 0;
+};
+
+/// Half-width of the differentiation stencil, s; laws must be valid 2 * this beyond the route.
+constexpr double kStencilStep_s = 0.05;
+
+/// Nodes every `node_step_s` over [t0_s, t1_s] (the last node at t1 exactly), each with the
+/// attitude and its derivatives, joined into a track of q_cam_from_ecef and w_cam_ecef.
+AttitudeTrack sampleLaw(const AttitudeLaw& law, double t0_s, double t1_s, double node_step_s);
+
+}  // namespace vizir

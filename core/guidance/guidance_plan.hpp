@@ -1,0 +1,69 @@
+// The guidance of a whole mission: for every route, its law's attitude program as a C2 track
+// over the route's time span, and sampling of the published quantities (interfaces.md
+// guidance.csv) at any time. Immutable once computed; safe to sample from several threads.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/earth/ellipsoid.hpp"
+#include "core/guidance/attitude_law.hpp"
+#include "core/guidance/guidance_environment.hpp"
+#include "core/guidance/program_angles.hpp"
+#include "core/mission/mission.hpp"
+#include "core/route/route_curve.hpp"
+#include "core/util/progress.hpp"
+
+namespace vizir {
+
+/// One output row: interfaces.md's guidance.csv columns, and diagnostics.
+struct GuidanceSample {
+  double t_s = 0.0;
+  int route = -1;
+  StateEci eci;
+  StateEcef ecef;
+  Eigen::Quaterniond q_cam_from_ecef, q_cam_from_eci;
+  Eigen::Vector3d w_cam_ecef_rad_s, w_cam_eci_rad_s, eps_cam_eci_rad_s2;
+  Geodetic target;            ///< the boresight's ground point (route height)
+  ProgramAngles angles;       ///< camera relative to the orbital frame (002 §3.1)
+  double range_m = 0.0;       ///< to the target
+  double off_nadir_rad = 0.0;
+  /// Residual IMV of the reference array (Vx - V*, Vz), m/s, at its centre, left and right edges.
+  ImageVelocity residual_centre, residual_left, residual_right;
+};
+
+struct RouteGuidance {
+  int route_index = 0;
+  std::string name;
+  double t0_s = 0.0, t1_s = 0.0;
+  double height_m = 0.0;
+  int reference_array = 0;
+  std::shared_ptr<const RouteCurve> curve;  ///< path-following routes
+  std::shared_ptr<const AttitudeLaw> law;
+  AttitudeTrack track;  ///< q_cam_from_ecef, w_cam_ecef (camera axes)
+};
+
+struct GuidanceOptions {
+  std::optional<int> only_route;  ///< compute one route only
+  double node_step_s = 0.5;       ///< spacing of the exact law evaluations
+};
+
+class GuidancePlan {
+ public:
+  /// Throws InputError / NoSolutionError naming the route and the time; Cancelled on cancel.
+  static std::shared_ptr<const GuidancePlan> compute(const Mission& mission,
+                                                     const GuidanceOptions& options = {},
+                                                     const Progress& progress = {});
+
+  const std::vector<RouteGuidance>& routes() const { return routes_; }
+  const GuidanceEnvironment& environment() const { return *env_; }
+  /// The published state on route k at time t (clamped to the route's span).
+  GuidanceSample sample(const RouteGuidance& route, double t_s) const;
+
+ private:
+  std::unique_ptr<GuidanceEnvironment> env_;
+  std::vector<RouteGuidance> routes_;
+};
+
+}  // namespace vizir

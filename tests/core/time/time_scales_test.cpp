@@ -42,7 +42,8 @@ TEST(MissionClock, LeapSecondInsideTheSpan) {
   // TT is uniform: exactly 3600 s apart for 3600 s of t.
   EXPECT_NEAR(secondsBetween(c.tt(3600.0), c.tt(0.0)), 3600.0, 1e-6);
   EXPECT_NEAR(secondsBetween(c.tt(120.0), c.utc(120.0)), 69.184, 1e-6);
-  EXPECT_NEAR(secondsBetween(c.tt(0.0), c.utc(0.0)), 68.184, 1e-6);
+  // On the leap day the UTC quasi-JD is stretched (86401 s a day), so compare with UT1 there.
+  EXPECT_NEAR(secondsBetween(c.tt(0.0), c.ut1(0.0)), 68.184, 1e-6);
   // UT1 = UTC (dut1 = 0), as eraUtcut1 has it, on both sides.
   double u1, u2;
   const JulianDate2 utc = c.utc(120.0);

@@ -10,8 +10,10 @@
 // the line passes within ~0.3 mm of the limb for the Earth) counts as Horizon.
 //
 // A raised ellipsoid (route height h, 002 §2.2.9) uses semi-axes (a + h, b + h). That is not the
-// surface of constant geodetic height h; the difference is ~ h f^2 ... below 1 mm for h < 10 km
-// (measured by the ray tests: the geodetic height of the hit point is h to within 1e-3 m there).
+// surface of constant geodetic height h; the geodetic height of the hit point differs from h by
+// up to ~1.4e-6 h (of order h e^2 / 5, mid latitudes): measured (tests/core/earth/
+// ellipsoid_test.cpp) 1.4 mm at h = 1 km and 1.4 cm at h = 10 km. On the ellipsoid itself (h = 0) the hit point's geodetic
+// height is 0 to ~3e-9 m.
 // An origin on or inside the (raised) ellipsoid throws NoSolutionError: a sight ray from below the
 // surface has no meaning here.
 #pragma once

@@ -2,8 +2,8 @@
 // Engineering Students, 3rd ed., algorithms 3.3-3.4; Stumpff functions eqs 3.52-3.53). Robust for
 // circular (e = 0), elliptic, parabolic and hyperbolic orbits. For elliptic orbits the time is
 // first reduced modulo the period so that the Newton iteration stays short for any span.
-// Accuracy: ~1e-9 relative in r over days (limited by the period reduction and rounding);
-// measured against the RK4 integrator in tests/core/orbit/ephemeris_test.cpp.
+// Accuracy: returns to the initial state after whole periods to < 1e-5 m (e = 0 ... 0.7), energy
+// and angular momentum to 1e-13 (tests/core/orbit/ephemeris_test.cpp); cost ~180 ns a call.
 #pragma once
 
 #include "core/orbit/ephemeris.hpp"

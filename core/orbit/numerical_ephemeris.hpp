@@ -12,14 +12,16 @@
 // The span is [t0_s - margin_s, t1_s + margin_s] (margin [60 s]) so that finite differences at
 // the ends still work; outside it stateAt throws InputError.
 //
-// Measured accuracy (tests/core/orbit/numerical_ephemeris_test.cpp, LEO 600-7000 km):
-//  - J2 off, vs KeplerEphemeris over one day (1 s step): position error < 1e-3 m (measured
-//    ~2e-4 m on a 600 km circular orbit, ~1e-3 m on e = 0.1); energy and angular-momentum drift
-//    ~1e-13 relative.
-//  - J2 on: nodal regression rate within 0.1 % of -1.5 n J2 (Re/p)^2 cos i (test limit 1 %).
-//  - Dense output vs the integrator's own intermediate steps: < 1e-6 m in r (sub-micrometre),
-//    < 1e-9 m/s in v.
-// Cost: construction ~5 ms per simulated day; stateAt ~50 ns.
+// Measured accuracy (tests/core/orbit/ephemeris_test.cpp, a = 6978 km, defaults):
+//  - J2 off, vs KeplerEphemeris over one day: position error 1.9e-5 m (e = 0) and 6.2e-5 m
+//    (e = 0.1); energy drift 2.5e-13 and |h| drift 1.1e-13 relative (test limits 5 mm, 1e-10).
+//  - J2 on: mean nodal regression rate over 14 revolutions within 0.06-0.38 % of the secular
+//    -1.5 n J2 (Re/p)^2 cos i for i = 30, 51.6, 97.8 deg (test limit 1 %; the residue is the
+//    osculating-vs-mean semi-major axis and J2 short-period terms, not integration error).
+//  - Dense output (nodes every 10 s) vs the integrator's own intermediate 1 s steps:
+//    1.9e-9 m in r, 5.7e-10 m/s in v, 1.9e-10 m/s^2 in a.
+// Cost (tests/bench/frames_orbit_bench.cpp, 2.1 GHz): construction ~5.4 ms CPU per simulated
+// day; stateAt ~30 ns.
 #pragma once
 
 #include <vector>

@@ -82,3 +82,26 @@ TEST(EarthRotation, RotationRateConsistentWithNominalOmega) {
 
 }  // namespace
 }  // namespace vizir
+
+#include <thread>
+
+namespace vizir {
+namespace {
+
+TEST(EarthRotation, LazyCacheIsThreadSafe) {
+  const EarthRotation er(epoch2026());  // unprepared: every thread fills the lazy cache
+  std::vector<std::thread> threads;
+  std::vector<double> worst(4, 0.0);
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int i = 0; i < 200; ++i) {
+        const double t = 37.0 * i + 5.0 * k;
+        worst[k] = std::max(worst[k], angleBetween(er.R_ecef_from_eci(t), er.R_ecef_from_eci_direct(t)));
+      }
+    });
+  for (auto& th : threads) th.join();
+  for (double w : worst) EXPECT_LT(w, 1e-11);
+}
+
+}  // namespace
+}  // namespace vizir

@@ -86,6 +86,12 @@ struct SpacecraftSpec {
   Vec3d residual_dipole_A_m2{0.0, 0.0, 0.0};
 };
 
+/// Gains used when a scenario gives neither k_a_N_m/k_w_N_m_s nor bandwidth_hz/damping.
+constexpr double kDefaultControllerBandwidth_hz = 0.1;
+constexpr double kDefaultControllerDamping = 0.9;
+
+/// PD/Lyapunov controller (000 eq 7). Gains: both k_a_N_m and k_w_N_m_s, or both bandwidth_hz
+/// and damping (derived gains), or none of the four (the defaults above).
 struct ControllerSpec {
   std::string kind = "pd_lyapunov";
   std::optional<double> k_a_N_m;

@@ -1,0 +1,18 @@
+// Internals shared by the scenario parser, writer and validator (not for use outside
+// core/mission).
+#pragma once
+
+#include "core/mission/json_reader.hpp"
+#include "core/mission/mission.hpp"
+
+namespace vizir::mission_detail {
+
+/// Parses scenario text into `m` (defaults where keys are omitted), recording structural
+/// problems: syntax, types, unknown or missing keys, unknown enum names.
+void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_document);
+
+/// Checks the values of `m` (ranges, cross-field rules); see the rule list in
+/// mission_validate.cpp. Paths are those the keys have in the file.
+void validateInto(const Mission& m, Diagnostics& d);
+
+}  // namespace vizir::mission_detail

@@ -1,0 +1,403 @@
+// Value rules of a scenario (spec/interfaces.md "Scenario file"). The parser (mission_parse.cpp)
+// has already checked syntax, types, unknown keys ("unknown key (did you mean ...?)", keys of
+// another kind: "not a key of a circular orbit"), required keys and enum names; these rules
+// apply to a Mission, read from a file or edited in memory. Every message carries the JSON path
+// of the offending key. Rules:
+//
+// top      format == "vizir-scenario/1"; epoch_utc parses as ISO 8601 UTC (parseUtcIso8601)
+//          and ERFA accepts the date.
+// orbit    every number finite. circular: altitude_km in [150, 40000], inclination_deg in
+//          [0, 180]. sun_synchronous: altitude_km in [150, 40000] and low enough for a
+//          sun-synchronous inclination to exist (J2 precession = 360 deg per tropical year,
+//          |cos i| <= 1), ltan_h in [0, 24). keplerian: e in [0, 1), perigee altitude
+//          a_km (1 - e) - 6378.137 >= 150 km, inclination_deg in [0, 180].
+// camera   focal_length_m, image_speed_mm_s, pixel_um > 0; tdi_stages >= 1; arrays non-empty,
+//          each half_length_mm > 0, zones >= 1, x_mm, z_mm finite; mount_quat_cam_from_body
+//          |q| within 1e-6 of 1.
+// craft    inertia_kg_m2 finite, symmetric (|I_ij - I_ji| <= 1e-9 max|I|), positive definite
+//          (Cholesky), principal moments obey the triangle inequality (each <= sum of the other
+//          two, relative tolerance 1e-9); max_torque_N_m > 0; 0 <= min_torque_N_m <
+//          max_torque_N_m; max_rate_deg_s > 0 if given. wheels: at least 3 axes, each of norm
+//          > 0 (stored as given, not normalised), together spanning 3D (smallest singular value
+//          of the unit axes > 1e-6); max_torque_N_m, max_momentum_N_m_s > 0. drag: area_m2 >= 0,
+//          cd > 0, cp_offset_m finite. residual_dipole_A_m2 finite.
+// control  kind == "pd_lyapunov"; gains given as k_a_N_m and k_w_N_m_s, or as bandwidth_hz and
+//          damping, never a mixture nor half a pair; neither pair means the defaults
+//          kDefaultControllerBandwidth_hz / kDefaultControllerDamping; every gain > 0;
+//          period_s > 0.
+// disturb  inertia_error_kg_m2 finite and symmetric, inertia + error positive definite.
+// sim      step_s > 0 and <= controller.period_s; initial errors finite.
+// routes   law pairs with the kind (track: zero_pitch | alignment | optimal; orthodromic,
+//          curve, area, stereo: route_following | optimal); start_s >= 0; duration_s > 0 if
+//          given; reference_array indexes camera.arrays. track: start_roll_deg and
+//          start_pitch_deg in [-90, 90], start_yaw_deg in [-180, 180]. orthodromic >= 2
+//          points_deg, curve >= 3, area >= 3 polygon_deg; each point latitude in [-90, 90],
+//          longitude in [-180, 360); no point equal to the previous one (longitudes compared
+//          modulo 360, any longitude at a pole); height_m in [-1000, 20000]. area: strip_overlap
+//          in [0, 1). stereo: target_deg a valid point, convergence_deg in (0, 90).
+//          Routes are in strictly increasing start_s order and, where both have duration_s, a
+//          route starts no earlier than any earlier route ends (the message names both).
+// Not checked here (needs the orbit geometry): an orthodromic/curve duration_s longer than the
+// route's length allows; that is the route builder's error.
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "core/mission/mission_detail.hpp"
+#include "core/mission/mission_names.hpp"
+#include "core/time/utc_time.hpp"
+
+namespace vizir::mission_detail {
+namespace {
+
+constexpr double kEarthRadiusForAltitude_km = 6378.137;  // WGS-84 a, as interfaces.md says
+constexpr double kMinAltitude_km = 150.0;
+constexpr double kMaxAltitude_km = 40000.0;
+
+class Checker {
+ public:
+  explicit Checker(Diagnostics& d) : d_(d) {}
+
+  bool finite(const std::string& path, double x) {
+    if (std::isfinite(x)) return true;
+    d_.add(path, "number is not finite");
+    return false;
+  }
+  void finite3(const std::string& path, const Vec3d& v) {
+    for (size_t i = 0; i < 3; ++i) finite(childPath(path, i), v[i]);
+  }
+  void positive(const std::string& path, double x) {
+    if (finite(path, x) && !(x > 0.0)) d_.add(path, "must be > 0, got " + numberText(x));
+  }
+  /// `what` x is outside [lo, hi] (or [lo, hi) with hi_open, (lo, hi) with both open).
+  void range(const std::string& path, double x, double lo, double hi, const std::string& what,
+             bool lo_open = false, bool hi_open = false) {
+    if (!finite(path, x)) return;
+    const bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+    if (!ok)
+      d_.add(path, what + " " + numberText(x) + " is outside " + (lo_open ? "(" : "[") +
+                       numberText(lo) + ", " + numberText(hi) + (hi_open ? ")" : "]"));
+  }
+  void add(const std::string& path, const std::string& message) { d_.add(path, message); }
+
+ private:
+  Diagnostics& d_;
+};
+
+Eigen::Matrix3d toEigen(const Mat3d& m) {
+  Eigen::Matrix3d e;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) e(i, j) = m[i][j];
+  return e;
+}
+
+/// Finite and symmetric; returns false (with a message) otherwise.
+bool checkSymmetric(Checker& c, const std::string& path, const Mat3d& m) {
+  bool ok = true;
+  for (size_t i = 0; i < 3; ++i)
+    for (size_t j = 0; j < 3; ++j) ok = c.finite(childPath(childPath(path, i), j), m[i][j]) && ok;
+  if (!ok) return false;
+  const double scale = toEigen(m).cwiseAbs().maxCoeff();
+  for (size_t i = 0; i < 3; ++i)
+    for (size_t j = i + 1; j < 3; ++j)
+      if (std::fabs(m[i][j] - m[j][i]) > 1e-9 * scale) {
+        c.add(path, "matrix is not symmetric: [" + std::to_string(i) + "][" + std::to_string(j) +
+                        "] = " + numberText(m[i][j]) + " but [" + std::to_string(j) + "][" +
+                        std::to_string(i) + "] = " + numberText(m[j][i]));
+        ok = false;
+      }
+  return ok;
+}
+
+bool positiveDefinite(const Eigen::Matrix3d& m) {
+  const Eigen::LLT<Eigen::Matrix3d> llt(0.5 * (m + m.transpose()));
+  return llt.info() == Eigen::Success &&
+         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m, Eigen::EigenvaluesOnly)
+                 .eigenvalues()
+                 .minCoeff() > 0.0;
+}
+
+void checkInertia(Checker& c, const std::string& path, const Mat3d& inertia) {
+  if (!checkSymmetric(c, path, inertia)) return;
+  const Eigen::Matrix3d e = toEigen(inertia);
+  if (!positiveDefinite(e)) {
+    c.add(path, "inertia is not positive definite");
+    return;
+  }
+  const Eigen::Vector3d p =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(e, Eigen::EigenvaluesOnly).eigenvalues();
+  // Ascending: only the largest can exceed the sum of the other two.
+  if (p(2) > (p(0) + p(1)) * (1.0 + 1e-9))
+    c.add(path, "principal moments " + numberText(p(0)) + ", " + numberText(p(1)) + ", " +
+                    numberText(p(2)) + " violate the triangle inequality (no rigid body has them)");
+}
+
+void checkOrbit(Checker& c, const OrbitSpec& o) {
+  const std::string p = "/orbit";
+  auto altitude = [&] {
+    c.range(p + "/altitude_km", o.altitude_km, kMinAltitude_km, kMaxAltitude_km, "altitude");
+  };
+  switch (o.kind) {
+    case OrbitKind::Circular:
+      altitude();
+      c.range(p + "/inclination_deg", o.inclination_deg, 0.0, 180.0, "inclination");
+      c.finite(p + "/raan_deg", o.raan_deg);
+      c.finite(p + "/arg_latitude_deg", o.arg_latitude_deg);
+      break;
+    case OrbitKind::SunSynchronous: {
+      altitude();
+      c.range(p + "/ltan_h", o.ltan_h, 0.0, 24.0, "local time of the ascending node", false, true);
+      c.finite(p + "/arg_latitude_deg", o.arg_latitude_deg);
+      if (std::isfinite(o.altitude_km) && o.altitude_km >= kMinAltitude_km) {
+        // cos i = -(dOmega/dt)_sun / (1.5 n J2 (R/a)^2), WGS-84 mu, R and EGM J2.
+        const double mu_m3_s2 = 3.986004418e14, r_m = 6378137.0, j2 = 1.08262668e-3;
+        const double a_m = r_m + o.altitude_km * 1e3;
+        const double n_rad_s = std::sqrt(mu_m3_s2 / (a_m * a_m * a_m));
+        const double node_rate_rad_s = 2.0 * M_PI / (365.2421897 * 86400.0);
+        const double cos_i = -node_rate_rad_s / (1.5 * n_rad_s * j2 * (r_m / a_m) * (r_m / a_m));
+        if (cos_i < -1.0)
+          c.add(p + "/altitude_km", "no sun-synchronous orbit exists at altitude " +
+                                        numberText(o.altitude_km) + " km (J2 is too weak there)");
+      }
+      break;
+    }
+    case OrbitKind::Keplerian: {
+      c.finite(p + "/a_km", o.a_km);
+      c.range(p + "/e", o.e, 0.0, 1.0, "eccentricity", false, true);
+      c.range(p + "/inclination_deg", o.inclination_deg, 0.0, 180.0, "inclination");
+      c.finite(p + "/raan_deg", o.raan_deg);
+      c.finite(p + "/arg_perigee_deg", o.arg_perigee_deg);
+      c.finite(p + "/true_anomaly_deg", o.true_anomaly_deg);
+      const double perigee_km = o.a_km * (1.0 - o.e) - kEarthRadiusForAltitude_km;
+      if (std::isfinite(perigee_km) && o.e >= 0.0 && o.e < 1.0 && perigee_km < kMinAltitude_km)
+        c.add(p + "/a_km", "perigee altitude a_km (1 - e) - 6378.137 = " + numberText(perigee_km) +
+                               " km is below " + numberText(kMinAltitude_km) + " km");
+      break;
+    }
+  }
+}
+
+void checkCamera(Checker& c, const CameraSpec& cam) {
+  const std::string p = "/camera";
+  c.positive(p + "/focal_length_m", cam.focal_length_m);
+  c.positive(p + "/image_speed_mm_s", cam.image_speed_mm_s);
+  c.positive(p + "/pixel_um", cam.pixel_um);
+  if (cam.tdi_stages < 1)
+    c.add(p + "/tdi_stages", "must be >= 1, got " + std::to_string(cam.tdi_stages));
+  if (cam.arrays.empty()) c.add(p + "/arrays", "at least one detector array is needed");
+  for (size_t i = 0; i < cam.arrays.size(); ++i) {
+    const std::string a = childPath(p + "/arrays", i);
+    const DetectorArraySpec& s = cam.arrays[i];
+    c.finite(a + "/x_mm", s.x_mm);
+    c.finite(a + "/z_mm", s.z_mm);
+    c.positive(a + "/half_length_mm", s.half_length_mm);
+    if (s.zones < 1) c.add(a + "/zones", "must be >= 1, got " + std::to_string(s.zones));
+  }
+  const auto& q = cam.mount_quat_cam_from_body;
+  const std::string qp = p + "/mount_quat_cam_from_body";
+  bool finite = true;
+  for (size_t i = 0; i < 4; ++i) finite = c.finite(childPath(qp, i), q[i]) && finite;
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (finite && !(std::fabs(norm - 1.0) <= 1e-6))
+    c.add(qp, "quaternion norm " + numberText(norm) + " is not 1 (tolerance 1e-6)");
+}
+
+void checkSpacecraft(Checker& c, const SpacecraftSpec& s) {
+  const std::string p = "/spacecraft";
+  checkInertia(c, p + "/inertia_kg_m2", s.inertia_kg_m2);
+  c.positive(p + "/max_torque_N_m", s.max_torque_N_m);
+  if (c.finite(p + "/min_torque_N_m", s.min_torque_N_m)) {
+    if (s.min_torque_N_m < 0.0)
+      c.add(p + "/min_torque_N_m", "must be >= 0, got " + numberText(s.min_torque_N_m));
+    else if (std::isfinite(s.max_torque_N_m) && !(s.min_torque_N_m < s.max_torque_N_m))
+      c.add(p + "/min_torque_N_m", "min_torque_N_m " + numberText(s.min_torque_N_m) +
+                                       " must be below max_torque_N_m " +
+                                       numberText(s.max_torque_N_m));
+  }
+  if (s.max_rate_deg_s) c.positive(p + "/max_rate_deg_s", *s.max_rate_deg_s);
+  c.finite3(p + "/residual_dipole_A_m2", s.residual_dipole_A_m2);
+  if (s.wheels) {
+    const std::string w = p + "/wheels";
+    const auto& axes = s.wheels->axes_body;
+    if (axes.size() < 3)
+      c.add(w + "/axes", "at least 3 wheel axes are needed, got " + std::to_string(axes.size()));
+    Eigen::MatrixXd unit(3, static_cast<Eigen::Index>(axes.size()));
+    bool axes_ok = true;
+    for (size_t i = 0; i < axes.size(); ++i) {
+      const std::string ap = childPath(w + "/axes", i);
+      bool finite = true;
+      for (size_t k = 0; k < 3; ++k) finite = c.finite(childPath(ap, k), axes[i][k]) && finite;
+      const Eigen::Vector3d a(axes[i][0], axes[i][1], axes[i][2]);
+      if (finite && !(a.norm() > 0.0)) c.add(ap, "wheel axis is zero");
+      axes_ok = axes_ok && finite && a.norm() > 0.0;
+      if (axes_ok) unit.col(static_cast<Eigen::Index>(i)) = a.normalized();
+    }
+    if (axes_ok && axes.size() >= 3 &&
+        Eigen::JacobiSVD<Eigen::MatrixXd>(unit).singularValues().minCoeff() <= 1e-6)
+      c.add(w + "/axes", "wheel axes do not span 3D (all in one plane or line)");
+    c.positive(w + "/max_torque_N_m", s.wheels->max_torque_N_m);
+    c.positive(w + "/max_momentum_N_m_s", s.wheels->max_momentum_N_m_s);
+  }
+  if (s.drag) {
+    const std::string dp = p + "/drag";
+    if (c.finite(dp + "/area_m2", s.drag->area_m2) && s.drag->area_m2 < 0.0)
+      c.add(dp + "/area_m2", "must be >= 0, got " + numberText(s.drag->area_m2));
+    c.positive(dp + "/cd", s.drag->cd);
+    c.finite3(dp + "/cp_offset_m", s.drag->cp_offset_m);
+  }
+}
+
+void checkController(Checker& c, const ControllerSpec& k) {
+  const std::string p = "/controller";
+  if (k.kind != "pd_lyapunov")
+    c.add(p + "/kind", "unknown controller kind \"" + k.kind + "\" (expected pd_lyapunov)");
+  for (const auto& [key, v] : {std::pair{"k_a_N_m", k.k_a_N_m}, std::pair{"k_w_N_m_s", k.k_w_N_m_s},
+                               std::pair{"bandwidth_hz", k.bandwidth_hz},
+                               std::pair{"damping", k.damping}})
+    if (v) c.positive(p + "/" + key, *v);
+  const bool gains = k.k_a_N_m || k.k_w_N_m_s, derived = k.bandwidth_hz || k.damping;
+  if (gains && derived) {
+    c.add(p, "give either k_a_N_m and k_w_N_m_s or bandwidth_hz and damping, not a mixture");
+  } else if (gains && !(k.k_a_N_m && k.k_w_N_m_s)) {
+    c.add(p + (k.k_a_N_m ? "/k_w_N_m_s" : "/k_a_N_m"),
+          "k_a_N_m and k_w_N_m_s go together: this one is missing");
+  } else if (derived && !(k.bandwidth_hz && k.damping)) {
+    c.add(p + (k.bandwidth_hz ? "/damping" : "/bandwidth_hz"),
+          "bandwidth_hz and damping go together: this one is missing");
+  }
+  c.positive(p + "/period_s", k.period_s);
+}
+
+void checkDisturbances(Checker& c, const DisturbancesSpec& d, const Mat3d& inertia) {
+  const std::string p = "/disturbances/inertia_error_kg_m2";
+  if (!checkSymmetric(c, p, d.inertia_error_kg_m2)) return;
+  const Eigen::Matrix3d sum = toEigen(inertia) + toEigen(d.inertia_error_kg_m2);
+  if (sum.allFinite() && !positiveDefinite(sum))
+    c.add(p, "inertia_kg_m2 + inertia_error_kg_m2 is not positive definite");
+}
+
+void checkSimulation(Checker& c, const SimulationSpec& s, double period_s) {
+  const std::string p = "/simulation";
+  c.positive(p + "/step_s", s.step_s);
+  if (std::isfinite(s.step_s) && std::isfinite(period_s) && s.step_s > period_s)
+    c.add(p + "/step_s", "step " + numberText(s.step_s) +
+                             " s is longer than the control period controller.period_s = " +
+                             numberText(period_s) + " s");
+  c.finite3(p + "/initial_attitude_error_deg", s.initial_attitude_error_deg);
+  c.finite3(p + "/initial_rate_error_deg_s", s.initial_rate_error_deg_s);
+}
+
+std::string routeLabel(const std::vector<RouteSpec>& routes, size_t i) {
+  return "route " + std::to_string(i) + (routes[i].name.empty() ? "" : " (\"" + routes[i].name + "\")");
+}
+
+/// Messages at the point itself (".../points_deg/0: latitude 91 ..."); true when both are in range.
+bool checkPoint(Checker& c, const std::string& path, const LatLonDeg& p) {
+  c.range(path, p.lat_deg, -90.0, 90.0, "latitude");
+  c.range(path, p.lon_deg, -180.0, 360.0, "longitude", false, true);
+  return std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg) && p.lat_deg >= -90.0 &&
+         p.lat_deg <= 90.0 && p.lon_deg >= -180.0 && p.lon_deg < 360.0;
+}
+
+bool samePoint(const LatLonDeg& a, const LatLonDeg& b) {
+  if (a.lat_deg != b.lat_deg) return false;
+  if (std::fabs(a.lat_deg) == 90.0) return true;  // every longitude is the pole
+  return std::fmod(a.lon_deg - b.lon_deg + 720.0, 360.0) == 0.0;
+}
+
+void checkPoints(Checker& c, const std::string& path, const std::vector<LatLonDeg>& pts,
+                 size_t min_count, const std::string& what) {
+  if (pts.size() < min_count)
+    c.add(path, what + " needs at least " + std::to_string(min_count) + " points, got " +
+                    std::to_string(pts.size()));
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const std::string pp = childPath(path, i);
+    const bool ok = checkPoint(c, pp, pts[i]);
+    if (ok && i > 0 && samePoint(pts[i], pts[i - 1]))
+      c.add(pp, "point repeats the previous one (" + numberText(pts[i].lat_deg) + ", " +
+                    numberText(pts[i].lon_deg) + ")");
+  }
+}
+
+void checkRoute(Checker& c, const std::string& p, const RouteSpec& r, size_t n_arrays) {
+  if (!lawAllowed(r.kind, r.law))
+    c.add(p + "/law", std::string("a ") + toString(r.kind) + " route does not take law \"" +
+                          toString(r.law) + "\" (expected " + allowedLawsText(r.kind) + ")");
+  if (c.finite(p + "/start_s", r.start_s) && r.start_s < 0.0)
+    c.add(p + "/start_s", "must be >= 0, got " + numberText(r.start_s));
+  if (r.duration_s) c.positive(p + "/duration_s", *r.duration_s);
+  if (r.reference_array < 0 || static_cast<size_t>(r.reference_array) >= n_arrays)
+    c.add(p + "/reference_array", "array index " + std::to_string(r.reference_array) +
+                                      " is not in camera.arrays (" + std::to_string(n_arrays) +
+                                      " arrays: 0 to " + std::to_string(int(n_arrays) - 1) + ")");
+  switch (r.kind) {
+    case RouteKind::Track:
+      c.range(p + "/start_roll_deg", r.start_roll_deg, -90.0, 90.0, "roll");
+      c.range(p + "/start_pitch_deg", r.start_pitch_deg, -90.0, 90.0, "pitch");
+      if (r.start_yaw_deg) c.range(p + "/start_yaw_deg", *r.start_yaw_deg, -180.0, 180.0, "yaw");
+      break;
+    case RouteKind::Orthodromic:
+    case RouteKind::Curve:
+      checkPoints(c, p + "/points_deg", r.points_deg, r.kind == RouteKind::Curve ? 3 : 2,
+                  std::string("a ") + toString(r.kind) + " route");
+      c.range(p + "/height_m", r.height_m, -1000.0, 20000.0, "height");
+      break;
+    case RouteKind::Area:
+      checkPoints(c, p + "/polygon_deg", r.polygon_deg, 3, "an area polygon");
+      c.range(p + "/strip_overlap", r.strip_overlap, 0.0, 1.0, "strip overlap", false, true);
+      break;
+    case RouteKind::Stereo:
+      checkPoint(c, p + "/target_deg", r.target_deg);
+      c.range(p + "/convergence_deg", r.convergence_deg, 0.0, 90.0, "convergence", true, true);
+      break;
+  }
+}
+
+void checkRoutes(Checker& c, const std::vector<RouteSpec>& routes, size_t n_arrays) {
+  for (size_t i = 0; i < routes.size(); ++i) {
+    const std::string p = childPath("/routes", i);
+    checkRoute(c, p, routes[i], n_arrays);
+    if (i == 0 || !std::isfinite(routes[i].start_s)) continue;
+    const RouteSpec& prev = routes[i - 1];
+    if (std::isfinite(prev.start_s) && !(routes[i].start_s > prev.start_s)) {
+      c.add(p + "/start_s", routeLabel(routes, i) + " starts at " + numberText(routes[i].start_s) +
+                                " s, not after " + routeLabel(routes, i - 1) + " (" +
+                                numberText(prev.start_s) + " s): routes must be in increasing "
+                                "start_s order");
+      continue;
+    }
+    if (!routes[i].duration_s) continue;
+    for (size_t j = 0; j < i; ++j) {
+      if (!routes[j].duration_s) continue;
+      const double end_s = routes[j].start_s + *routes[j].duration_s;
+      if (std::isfinite(end_s) && routes[i].start_s < end_s) {
+        c.add(p + "/start_s", routeLabel(routes, i) + " starts at " +
+                                  numberText(routes[i].start_s) + " s, before " +
+                                  routeLabel(routes, j) + " ends at " + numberText(end_s) +
+                                  " s: routes overlap");
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void validateInto(const Mission& m, Diagnostics& d) {
+  Checker c(d);
+  if (m.format != "vizir-scenario/1")
+    c.add("/format", "unsupported format \"" + m.format + "\" (expected \"vizir-scenario/1\")");
+  const auto cal = parseUtcIso8601(m.epoch_utc);
+  if (!cal || !utcToJulianDate(*cal))
+    c.add("/epoch_utc", "\"" + m.epoch_utc +
+                            "\" is not a valid UTC time (expected YYYY-MM-DDTHH:MM:SS[.fff]Z)");
+  checkOrbit(c, m.orbit);
+  checkCamera(c, m.camera);
+  checkSpacecraft(c, m.spacecraft);
+  checkController(c, m.controller);
+  checkDisturbances(c, m.disturbances, m.spacecraft.inertia_kg_m2);
+  checkSimulation(c, m.simulation, m.controller.period_s);
+  checkRoutes(c, m.routes, m.camera.arrays.size());
+}
+
+}  // namespace vizir::mission_detail

@@ -7,9 +7,9 @@
 
 namespace vizir::mission_detail {
 
-std::string formatMessage(const std::string& file_label, const std::string& path,
-                          const std::string& message) {
-  return file_label + ": " + (path.empty() ? std::string("/") : path) + ": " + message;
+std::string formatMessage(const std::string& file_label, const Diagnostics::Entry& e) {
+  if (e.whole_file) return file_label + ": " + e.message;
+  return file_label + ": " + (e.path.empty() ? std::string("/") : e.path) + ": " + e.message;
 }
 
 std::string childPath(const std::string& parent, const std::string& key) {
@@ -27,6 +27,11 @@ std::string childPath(const std::string& parent, const std::string& key) {
 
 std::string childPath(const std::string& parent, size_t index) {
   return parent + "/" + std::to_string(index);
+}
+
+std::string withArticle(const std::string& word) {
+  const bool vowel = !word.empty() && std::string("aeiou").find(word[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + word;
 }
 
 std::string describeType(const Json& v) {

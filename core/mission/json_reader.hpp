@@ -23,6 +23,7 @@ struct Diagnostics {
   struct Entry {
     std::string path;
     std::string message;
+    bool whole_file = false;  ///< no JSON path (syntax error, empty file): "file: message"
   };
   std::vector<Entry> entries;
   /// Paths whose values are not the user's (unreadable): no value rule is applied under them.
@@ -31,15 +32,18 @@ struct Diagnostics {
     entries.push_back({path, message});
   }
   void quiet(const std::string& path) { quiet_paths.push_back(path); }
+  void addFile(const std::string& message) { entries.push_back({"", message, true}); }
 };
 
-/// "file: /path: message" (the root shows as "/").
-std::string formatMessage(const std::string& file_label, const std::string& path,
-                          const std::string& message);
+/// "file: /path: message" (the root shows as "/"), or "file: message" for a whole-file entry.
+std::string formatMessage(const std::string& file_label, const Diagnostics::Entry& e);
 
 /// `parent` + "/" + escaped token (RFC 6901: '~' -> "~0", '/' -> "~1").
 std::string childPath(const std::string& parent, const std::string& key);
 std::string childPath(const std::string& parent, size_t index);
+
+/// "a track", "an orthodromic": the indefinite article for a kind name.
+std::string withArticle(const std::string& word);
 
 /// "a string", "an object", ... for "expected a number, got a string".
 std::string describeType(const Json& v);

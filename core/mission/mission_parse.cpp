@@ -123,7 +123,7 @@ void parseOrbit(const Json* v, OrbitSpec& o, Diagnostics& d) {
   const std::string kind_name = toString(*kind);
   r.finish([&](const std::string& key) {
     for (const KeyList* keys : {&kCircularKeys, &kKeplerianKeys, &kSunSyncKeys})
-      if (contains(*keys, key)) return "not a key of a " + kind_name + " orbit";
+      if (contains(*keys, key)) return "not a key of " + withArticle(kind_name) + " orbit";
     return std::string();
   });
 }
@@ -291,7 +291,7 @@ void parseRoute(const Json& v, const std::string& path, RouteSpec& rt, Diagnosti
       if (law) {
         rt.law = *law;
       } else {
-        std::string expected = kind ? std::string(" for a ") + toString(*kind) + " route (expected " +
+        std::string expected = kind ? " for " + withArticle(toString(*kind)) + " route (expected " +
                                           allowedLawsText(*kind) + ")"
                                     : " (expected zero_pitch, alignment, optimal or "
                                       "route_following)";
@@ -337,7 +337,7 @@ void parseRoute(const Json& v, const std::string& path, RouteSpec& rt, Diagnosti
   const std::string kind_name = toString(*kind);
   r.finish([&](const std::string& key) {
     for (const KeyList* keys : {&kTrackKeys, &kPathKeys, &kAreaKeys, &kStereoKeys})
-      if (contains(*keys, key)) return "not a key of a " + kind_name + " route";
+      if (contains(*keys, key)) return "not a key of " + withArticle(kind_name) + " route";
     return std::string();
   });
 }
@@ -358,7 +358,7 @@ void parseRoutes(const Json* v, std::vector<RouteSpec>& routes, Diagnostics& d) 
 void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_document) {
   have_document = false;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    d.add("", "the file is empty");
+    d.addFile("the file is empty");
     return;
   }
   Json doc;
@@ -367,7 +367,7 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
   } catch (const Json::parse_error& e) {
     // e.byte: 1-based index of the character at which the parser stopped.
     const size_t pos = e.byte == 0 ? 0 : e.byte - 1;
-    d.add("", lineColumn(text, pos) + ": JSON syntax error: " + stripNlohmannPrefix(e.what()));
+    d.addFile(lineColumn(text, pos) + ": JSON syntax error: " + stripNlohmannPrefix(e.what()));
     return;
   } catch (const Json::out_of_range& e) {
     // Number overflow ("1e999" would be infinity): nlohmann names the token but not its place.
@@ -377,10 +377,10 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
       const size_t at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
       if (at != std::string::npos) where = lineColumn(text, at) + ": ";
     }
-    d.add("", where + "number out of range (not a finite double): " + what);
+    d.addFile(where + "number out of range (not a finite double): " + what);
     return;
   } catch (const Json::exception& e) {
-    d.add("", std::string("JSON error: ") + stripNlohmannPrefix(e.what()));
+    d.addFile(std::string("JSON error: ") + stripNlohmannPrefix(e.what()));
     return;
   }
   ObjectReader root(&doc, "", d);
@@ -437,7 +437,7 @@ Mission parseMission(const std::string& text, const std::string& file_label) {
   std::vector<std::string> messages;
   std::vector<std::string> prefixes;
   for (const auto& e : parse_diag.entries) {
-    messages.push_back(formatMessage(file_label, e.path, e.message));
+    messages.push_back(formatMessage(file_label, e));
     prefixes.push_back(e.path);
   }
   for (const auto& p : parse_diag.quiet_paths) prefixes.push_back(p);
@@ -452,7 +452,7 @@ Mission parseMission(const std::string& text, const std::string& file_label) {
     validateInto(m, value_diag);
     for (const auto& e : value_diag.entries)
       if (!suppressed(e.path, prefixes))
-        messages.push_back(formatMessage(file_label, e.path, e.message));
+        messages.push_back(formatMessage(file_label, e));
   }
   if (!messages.empty()) throw ScenarioError(std::move(messages));
   return m;
@@ -471,7 +471,7 @@ std::vector<std::string> validateMission(const Mission& m, const std::string& fi
   mission_detail::Diagnostics d;
   mission_detail::validateInto(m, d);
   std::vector<std::string> out;
-  for (const auto& e : d.entries) out.push_back(mission_detail::formatMessage(file_label, e.path, e.message));
+  for (const auto& e : d.entries) out.push_back(mission_detail::formatMessage(file_label, e));
   return out;
 }
 

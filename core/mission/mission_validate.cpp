@@ -287,6 +287,11 @@ void checkSimulation(Checker& c, const SimulationSpec& s, double period_s) {
   c.finite3(p + "/initial_rate_error_deg_s", s.initial_rate_error_deg_s);
 }
 
+/// "a track route", "an orthodromic route".
+std::string aRoute(RouteKind k) {
+  return withArticle(toString(k)) + " route";
+}
+
 std::string routeLabel(const std::vector<RouteSpec>& routes, size_t i) {
   return "route " + std::to_string(i) + (routes[i].name.empty() ? "" : " (\"" + routes[i].name + "\")");
 }
@@ -321,7 +326,7 @@ void checkPoints(Checker& c, const std::string& path, const std::vector<LatLonDe
 
 void checkRoute(Checker& c, const std::string& p, const RouteSpec& r, size_t n_arrays) {
   if (!lawAllowed(r.kind, r.law))
-    c.add(p + "/law", std::string("a ") + toString(r.kind) + " route does not take law \"" +
+    c.add(p + "/law", aRoute(r.kind) + " does not take law \"" +
                           toString(r.law) + "\" (expected " + allowedLawsText(r.kind) + ")");
   if (c.finite(p + "/start_s", r.start_s) && r.start_s < 0.0)
     c.add(p + "/start_s", "must be >= 0, got " + numberText(r.start_s));
@@ -339,7 +344,7 @@ void checkRoute(Checker& c, const std::string& p, const RouteSpec& r, size_t n_a
     case RouteKind::Orthodromic:
     case RouteKind::Curve:
       checkPoints(c, p + "/points_deg", r.points_deg, r.kind == RouteKind::Curve ? 3 : 2,
-                  std::string("a ") + toString(r.kind) + " route");
+                  aRoute(r.kind));
       c.range(p + "/height_m", r.height_m, -1000.0, 20000.0, "height");
       break;
     case RouteKind::Area:

@@ -272,7 +272,8 @@ void checkDisturbances(Checker& c, const DisturbancesSpec& d, const Mat3d& inert
   const std::string p = "/disturbances/inertia_error_kg_m2";
   if (!checkSymmetric(c, p, d.inertia_error_kg_m2)) return;
   const Eigen::Matrix3d sum = toEigen(inertia) + toEigen(d.inertia_error_kg_m2);
-  if (sum.allFinite() && !positiveDefinite(sum))
+  // Only when the nominal inertia is itself valid (its own message says otherwise).
+  if (sum.allFinite() && positiveDefinite(toEigen(inertia)) && !positiveDefinite(sum))
     c.add(p, "inertia_kg_m2 + inertia_error_kg_m2 is not positive definite");
 }
 

@@ -1,0 +1,22 @@
+# cmake -P helper for CLI tests: runs a command and checks its exit status EXACTLY (ctest's
+# WILL_FAIL only knows "non-zero") and regexes on stderr and stdout.
+#   cmake -DCMD=<exe> "-DARGS=a;b" -DEXPECT_RC=2 [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
+#         -P expect_exit.cmake
+# tests/app/CMakeLists.txt include()s every tests/app/*.cmake to define tests; included (not
+# run with -P) this file defines nothing.
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  return()
+endif()
+
+execute_process(COMMAND ${CMD} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(report "command: ${CMD} ${ARGS}\nexit status: ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "expected exit status ${EXPECT_RC}\n${report}")
+endif()
+if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'\n${report}")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'\n${report}")
+endif()
+message(STATUS "ok: exit ${rc}")

@@ -1,0 +1,376 @@
+#include "ui/main_window/main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTime>
+#include <QToolBar>
+#include <QUndoStack>
+#include <exception>
+#include <utility>
+
+#include "core/mission/mission_json.hpp"
+#include "ui/dialogs/dialog_prompts.hpp"
+#include "ui/document/autosaver.hpp"
+#include "ui/document/mission_document.hpp"
+#include "ui/document/recent_files.hpp"
+#include "ui/panels/mission_summary_panel.hpp"
+
+namespace vizir::ui {
+
+namespace {
+
+const char* const kGeometryKey = "mainWindow/geometry";
+const char* const kStateKey = "mainWindow/state";
+// Bump when docks or tool bars change so an old saved state is not applied to a new layout.
+constexpr int kLayoutVersion = 1;
+
+QStringList toQStringList(const std::vector<std::string>& v) {
+  QStringList out;
+  for (const auto& s : v) out << QString::fromStdString(s);
+  return out;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
+    : QMainWindow(parent),
+      options_(std::move(options)),
+      prompts_(std::make_unique<DialogPrompts>()),
+      doc_(new MissionDocument(this)),
+      recent_(std::make_unique<RecentFiles>()),
+      summary_(new MissionSummaryPanel(doc_, this)) {
+  setObjectName(QStringLiteral("mainWindow"));
+  if (options_.autosave) {
+    autosaver_ = new Autosaver(doc_, options_.recoveryDir, this);
+    connect(autosaver_, &Autosaver::autosaved, this,
+            [this](const QString& p) { statusBar()->showMessage(tr("Autosaved to %1").arg(p), 4000); });
+    connect(autosaver_, &Autosaver::autosaveFailed, this,
+            [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
+  }
+  setCentralWidget(summary_);
+  createActions();
+  createMenus();
+  createDocks();
+  createStatusBar();
+
+  connect(doc_, &MissionDocument::pathChanged, this, [this] { updateTitle(); updateFileLabel(); });
+  connect(doc_, &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });
+  updateTitle();
+  updateFileLabel();
+  resize(1280, 800);
+  if (options_.persistLayout) restoreLayout();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::setPrompts(std::unique_ptr<UserPrompts> prompts) { prompts_ = std::move(prompts); }
+
+void MainWindow::createActions() {
+  QStyle* st = style();
+  newAct_ = new QAction(st->standardIcon(QStyle::SP_FileIcon), tr("&New"), this);
+  newAct_->setShortcut(QKeySequence::New);
+  newAct_->setStatusTip(tr("Start a new mission from the defaults"));
+  connect(newAct_, &QAction::triggered, this, &MainWindow::newMission);
+
+  openAct_ = new QAction(st->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
+  openAct_->setShortcut(QKeySequence::Open);
+  openAct_->setStatusTip(tr("Open a mission file"));
+  connect(openAct_, &QAction::triggered, this, &MainWindow::open);
+
+  saveAct_ = new QAction(st->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this);
+  saveAct_->setShortcut(QKeySequence::Save);
+  saveAct_->setStatusTip(tr("Save the mission"));
+  connect(saveAct_, &QAction::triggered, this, &MainWindow::save);
+
+  saveAsAct_ = new QAction(tr("Save &As…"), this);
+  saveAsAct_->setShortcut(QKeySequence::SaveAs);
+  saveAsAct_->setStatusTip(tr("Save the mission under a new name"));
+  connect(saveAsAct_, &QAction::triggered, this, &MainWindow::saveAs);
+
+  quitAct_ = new QAction(tr("&Quit"), this);
+  quitAct_->setShortcut(QKeySequence::Quit);
+  quitAct_->setMenuRole(QAction::QuitRole);
+  connect(quitAct_, &QAction::triggered, this, &QWidget::close);
+
+  undoAct_ = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undoAct_->setShortcut(QKeySequence::Undo);
+  redoAct_ = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redoAct_->setShortcut(QKeySequence::Redo);
+
+  aboutAct_ = new QAction(tr("&About Vizir"), this);
+  aboutAct_->setMenuRole(QAction::AboutRole);
+  connect(aboutAct_, &QAction::triggered, this, &MainWindow::about);
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(newAct_);
+  file->addAction(openAct_);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  recentMenu_->setObjectName(QStringLiteral("recentMenu"));
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  rebuildRecentMenu();
+  file->addSeparator();
+  file->addAction(saveAct_);
+  file->addAction(saveAsAct_);
+  file->addSeparator();
+  file->addAction(quitAct_);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(undoAct_);
+  edit->addAction(redoAct_);
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(aboutAct_);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+
+  fileToolBar_ = addToolBar(tr("File"));
+  fileToolBar_->setObjectName(QStringLiteral("fileToolBar"));
+  fileToolBar_->setMovable(false);
+  fileToolBar_->addAction(newAct_);
+  fileToolBar_->addAction(openAct_);
+  fileToolBar_->addAction(saveAct_);
+}
+
+void MainWindow::createDocks() {
+  messagesDock_ = new QDockWidget(tr("Messages"), this);
+  messagesDock_->setObjectName(QStringLiteral("messagesDock"));
+  messages_ = new QPlainTextEdit(messagesDock_);
+  messages_->setReadOnly(true);
+  messages_->setMaximumBlockCount(2000);
+  messages_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  messages_->setPlaceholderText(tr("Files opened and saved, errors and autosaves appear here."));
+  messagesDock_->setWidget(messages_);
+  addDockWidget(Qt::BottomDockWidgetArea, messagesDock_);
+  resizeDocks({messagesDock_}, {130}, Qt::Vertical);
+
+  QAction* t = messagesDock_->toggleViewAction();
+  t->setShortcut(QKeySequence(Qt::ALT | Qt::Key_0));
+  viewMenu_->addAction(t);
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(fileToolBar_->toggleViewAction());
+}
+
+void MainWindow::createStatusBar() {
+  fileLabel_ = new QLabel(this);
+  fileLabel_->setObjectName(QStringLiteral("fileLabel"));
+  fileLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  cursorLabel_ = new QLabel(tr("lat —  lon —"), this);
+  cursorLabel_->setObjectName(QStringLiteral("cursorLabel"));
+  cursorLabel_->setToolTip(tr("Geodetic latitude and longitude under the cursor"));
+  timeLabel_ = new QLabel(this);
+  timeLabel_->setObjectName(QStringLiteral("timeLabel"));
+  timeLabel_->setToolTip(tr("Mission time, seconds from the epoch"));
+  statusBar()->addWidget(fileLabel_, 1);
+  statusBar()->addPermanentWidget(cursorLabel_);
+  statusBar()->addPermanentWidget(timeLabel_);
+  setMissionTime(std::nullopt);
+}
+
+void MainWindow::setMissionTime(std::optional<double> t_s) {
+  missionTime_ = t_s;
+  timeLabel_->setText(t_s ? tr("t = %1 s").arg(*t_s, 0, 'f', 3) : tr("t = — s"));
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(tr("%1[*] — Vizir").arg(doc_->displayName()));
+  setWindowModified(doc_->isModified());
+}
+
+void MainWindow::updateFileLabel() {
+  fileLabel_->setText(doc_->path().isEmpty() ? tr("New mission (not saved)")
+                                             : QDir::toNativeSeparators(doc_->path()));
+}
+
+void MainWindow::log(const QString& line) {
+  messages_->appendPlainText(QTime::currentTime().toString(QStringLiteral("HH:mm:ss  ")) + line);
+}
+
+bool MainWindow::maybeSave() {
+  if (!doc_->isModified()) return true;
+  switch (prompts_->askSaveChanges(this, doc_->displayName())) {
+    case UserPrompts::SaveChoice::Save: return save();
+    case UserPrompts::SaveChoice::Discard:
+      if (autosaver_) autosaver_->removeRecovery();
+      return true;
+    case UserPrompts::SaveChoice::Cancel: return false;
+  }
+  return false;
+}
+
+void MainWindow::newMission() {
+  if (!maybeSave()) return;
+  doc_->newMission();
+  log(tr("New mission"));
+}
+
+void MainWindow::open() {
+  if (!maybeSave()) return;
+  QString dir = doc_->path().isEmpty() ? QString() : QFileInfo(doc_->path()).absolutePath();
+  if (dir.isEmpty() && !recent_->files().isEmpty()) dir = QFileInfo(recent_->files().first()).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open Mission"), dir,
+                                                    tr("Vizir missions (*.json);;All files (*)"));
+  if (!path.isEmpty()) openFile(path);
+}
+
+bool MainWindow::openFile(const QString& path) {
+  try {
+    doc_->open(path);
+  } catch (const ScenarioError& e) {
+    const QStringList lines = toQStringList(e.messages());
+    for (const auto& l : lines) log(l);
+    prompts_->reportErrors(this, tr("Cannot open “%1”: the mission is not valid.")
+                                     .arg(QFileInfo(path).fileName()), lines);
+    return false;
+  } catch (const std::exception& e) {
+    log(QString::fromStdString(e.what()));
+    prompts_->reportErrors(this, tr("Cannot open “%1”.").arg(QFileInfo(path).fileName()),
+                           {QString::fromStdString(e.what())});
+    return false;
+  }
+  recent_->add(doc_->path());
+  rebuildRecentMenu();
+  log(tr("Opened %1").arg(doc_->path()));
+  statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 3000);
+  offerRecovery();
+  return true;
+}
+
+bool MainWindow::offerRecovery() {
+  if (!autosaver_) return false;
+  const auto rec = Autosaver::findNewerRecovery(autosaver_->recoveryDir(), doc_->path());
+  if (!rec) return false;
+  if (!prompts_->offerRecovery(this, doc_->displayName(), *rec, QFileInfo(*rec).lastModified()))
+    return false;
+  try {
+    doc_->adoptRecovered(loadMission(rec->toStdString()), doc_->path());
+  } catch (const ScenarioError& e) {
+    prompts_->reportErrors(this, tr("The autosaved copy cannot be read."), toQStringList(e.messages()));
+    return false;
+  } catch (const std::exception& e) {
+    prompts_->reportErrors(this, tr("The autosaved copy cannot be read."), {QString::fromStdString(e.what())});
+    return false;
+  }
+  log(tr("Recovered the autosaved copy %1").arg(*rec));
+  return true;
+}
+
+bool MainWindow::save() {
+  if (doc_->path().isEmpty()) return saveAs();
+  return saveTo(doc_->path());
+}
+
+bool MainWindow::saveAs() {
+  QString start = doc_->path().isEmpty() ? QDir::home().filePath(QStringLiteral("mission.json")) : doc_->path();
+  QString path = QFileDialog::getSaveFileName(this, tr("Save Mission As"), start,
+                                              tr("Vizir missions (*.json)"));
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+  return saveTo(path);
+}
+
+bool MainWindow::saveTo(const QString& path) {
+  try {
+    doc_->saveAs(path);
+  } catch (const ScenarioError& e) {
+    prompts_->reportErrors(this, tr("Cannot save “%1”.").arg(QFileInfo(path).fileName()),
+                           toQStringList(e.messages()));
+    return false;
+  } catch (const std::exception& e) {
+    prompts_->reportErrors(this, tr("Cannot save “%1”.").arg(QFileInfo(path).fileName()),
+                           {QString::fromStdString(e.what())});
+    return false;
+  }
+  if (autosaver_) autosaver_->removeRecovery();
+  recent_->add(doc_->path());
+  rebuildRecentMenu();
+  log(tr("Saved %1").arg(doc_->path()));
+  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);
+  return true;
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = recent_->files();
+  for (int i = 0; i < files.size(); ++i) {
+    const QString& f = files[i];
+    QString text = QStringLiteral("&%1  %2").arg(i + 1).arg(QFileInfo(f).fileName());
+    QAction* a = recentMenu_->addAction(text);
+    a->setData(f);
+    a->setToolTip(f);
+    a->setStatusTip(f);
+    connect(a, &QAction::triggered, this, [this, f] { openRecent(f); });
+  }
+  if (!files.isEmpty()) {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("&Clear Menu"), this, [this] {
+      recent_->clear();
+      rebuildRecentMenu();
+    });
+  }
+  recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::openRecent(const QString& path) {
+  if (!QFileInfo::exists(path)) {
+    recent_->remove(path);
+    rebuildRecentMenu();
+    prompts_->inform(this, tr("“%1” no longer exists.").arg(QFileInfo(path).fileName()),
+                     tr("%1\nwas moved or deleted; it has been removed from the recent files.").arg(path));
+    return;
+  }
+  if (!maybeSave()) return;
+  openFile(path);
+}
+
+void MainWindow::about() {
+  QMessageBox::about(
+      this, tr("About Vizir"),
+      tr("<h3>Vizir %1</h3><p>Attitude guidance for scanning Earth-observation satellites: "
+         "routes, guidance laws, image motion, closed-loop attitude control.</p>"
+         "<p>Mission files: <code>vizir-scenario/1</code> JSON. Batch use: "
+         "<code>vizir-cli --help</code>.</p>")
+          .arg(QCoreApplication::applicationVersion()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  if (autosaver_) autosaver_->removeRecovery();
+  if (options_.persistLayout) saveLayout();
+  event->accept();
+}
+
+void MainWindow::restoreLayout() {
+  QSettings s;
+  const QByteArray geo = s.value(kGeometryKey).toByteArray();
+  if (!geo.isEmpty()) restoreGeometry(geo);
+  const QByteArray state = s.value(kStateKey).toByteArray();
+  if (!state.isEmpty()) restoreState(state, kLayoutVersion);
+}
+
+void MainWindow::saveLayout() {
+  QSettings s;
+  s.setValue(kGeometryKey, saveGeometry());
+  s.setValue(kStateKey, saveState(kLayoutVersion));
+}
+
+}  // namespace vizir::ui

@@ -49,7 +49,8 @@ void MissionDocument::setPath(const QString& path) {
 }
 
 void MissionDocument::replaceAll(const Mission& m, const QString& path) {
-  undo_.clear();  // makes the stack clean; emits cleanChanged -> modifiedChanged if it was not
+  undo_.clear();
+  undo_.setClean();  // clear() returns early on an empty stack, keeping a resetClean() state
   mission_ = m;
   setPath(path);
   emit missionChanged();

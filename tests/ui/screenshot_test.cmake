@@ -1,0 +1,38 @@
+# ctest driver: `vizir MISSION --screenshot out.png --size 800x600` exits 0 and leaves an
+# 800x600 PNG (read from the IHDR chunk) and no temporary file beside it.
+# -DVIZIR=... -DMISSION=... -DWORK=dir. Without the demo mission, a minimal valid one is used.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+if(NOT EXISTS "${MISSION}")
+  message(STATUS "no ${MISSION}; using a minimal mission")
+  set(MISSION ${WORK}/minimal.json)
+  file(WRITE ${MISSION} "{\"format\": \"vizir-scenario/1\", \"routes\": [{\"kind\": \"track\", "
+       "\"law\": \"alignment\", \"start_s\": 535.0, \"duration_s\": 80.0, \"start_roll_deg\": -30.0, "
+       "\"start_pitch_deg\": 20.0}]}\n")
+endif()
+set(out ${WORK}/out.png)
+execute_process(COMMAND ${VIZIR} ${MISSION} --screenshot ${out} --size 800x600 --at-time 560
+                RESULT_VARIABLE rc OUTPUT_VARIABLE so ERROR_VARIABLE se TIMEOUT 90)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "vizir exited with '${rc}'\nstdout: ${so}\nstderr: ${se}")
+endif()
+if(NOT EXISTS ${out})
+  message(FATAL_ERROR "no ${out}")
+endif()
+file(READ ${out} sig LIMIT 8 HEX)
+if(NOT sig STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "${out} is not a PNG (signature ${sig})")
+endif()
+file(READ ${out} w LIMIT 4 OFFSET 16 HEX)
+file(READ ${out} h LIMIT 4 OFFSET 20 HEX)
+math(EXPR w "0x${w}")
+math(EXPR h "0x${h}")
+if(NOT w EQUAL 800 OR NOT h EQUAL 600)
+  message(FATAL_ERROR "${out} is ${w}x${h}, expected 800x600")
+endif()
+file(GLOB leftovers ${WORK}/*)
+list(REMOVE_ITEM leftovers ${out} ${WORK}/minimal.json)
+if(leftovers)
+  message(FATAL_ERROR "temporary files left: ${leftovers}")
+endif()
+message(STATUS "ok: ${out} ${w}x${h}")

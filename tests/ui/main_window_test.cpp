@@ -13,7 +13,9 @@
 #include "ui/document/recent_files.hpp"
 #include "ui/document/replace_mission_command.hpp"
 #include "ui/main_window/main_window.hpp"
+#include "ui/panels/mission_parameters_tree.hpp"
 #include "ui/panels/mission_summary_panel.hpp"
+#include "ui/panels/route_table.hpp"
 
 using namespace vizir;
 using namespace vizir::ui;
@@ -23,6 +25,12 @@ namespace {
 QTreeWidgetItem* findRow(QTreeWidget* tree, const QString& key) {
   const auto items = tree->findItems(key, Qt::MatchExactly | Qt::MatchRecursive, 0);
   return items.isEmpty() ? nullptr : items.first();
+}
+
+QStringList rowTexts(const QTreeWidgetItem* it) {
+  QStringList out;
+  for (int c = 0; c < it->columnCount(); ++c) out << it->text(c);
+  return out;
 }
 
 QStringList recentMenuTexts(QMenu* m) {
@@ -58,16 +66,20 @@ class MainWindowTest : public QObject {
     test::writeMission(test::sampleMission(), p);
     auto w = makeWindow();
     QVERIFY(w->openFile(p));
-    QTreeWidget* tree = w->summaryPanel()->tree();
-    QTreeWidgetItem* r0 = findRow(tree, QStringLiteral("Route 0"));
-    QVERIFY(r0);
-    QCOMPARE(r0->text(1), QStringLiteral("track · alignment · start 535 s · duration 80 s"));
-    QTreeWidgetItem* r2 = findRow(tree, QStringLiteral("Route 2 “river”"));
-    QVERIFY(r2);
-    QCOMPARE(r2->text(1), QStringLiteral("curve · route_following · start 900 s · duration from length"));
+    RouteTable* routes = w->summaryPanel()->routeTable();
+    QCOMPARE(routes->topLevelItemCount(), 3);
+    QCOMPARE(rowTexts(routes->topLevelItem(0)),
+             (QStringList{"0", "", "track", "alignment", "535 s", "80 s", "roll -30°, pitch 20°"}));
+    QCOMPARE(rowTexts(routes->topLevelItem(2)),
+             (QStringList{"2", "river", "curve", "route_following", "900 s", "from length",
+                          "3 points, 54°, 36° → 55.2°, 37.1°"}));
+    QCOMPARE(routes->topLevelItem(0)->toolTip(0),
+             QStringLiteral("track · alignment · start 535 s · duration 80 s"));
+    QTreeWidget* tree = w->summaryPanel()->parametersTree();
     QCOMPARE(findRow(tree, QStringLiteral("Epoch (UTC)"))->text(1), QStringLiteral("2026-03-20T10:00:00Z"));
     QCOMPARE(findRow(tree, QStringLiteral("RAAN"))->text(1), QStringLiteral("131 deg"));
-    QCOMPARE(findRow(tree, QStringLiteral("Routes"))->text(1), QStringLiteral("3 route(s)"));
+    QCOMPARE(findRow(tree, QStringLiteral("Pixel"))->text(1), QStringLiteral("9 µm"));
+    QCOMPARE(findRow(tree, QStringLiteral("Min torque"))->text(1), QStringLiteral("1e-07 N·m"));
     QVERIFY(log_.errorLines.isEmpty());
     auto* fileLabel = w->findChild<QLabel*>(QStringLiteral("fileLabel"));
     QVERIFY(fileLabel->text().endsWith(QStringLiteral("sample.json")));
@@ -80,11 +92,13 @@ class MainWindowTest : public QObject {
     QVERIFY(w->openFile(demo));
     const auto& routes = w->document()->mission().routes;
     QVERIFY(!routes.empty());
-    QTreeWidgetItem* section = findRow(w->summaryPanel()->tree(), QStringLiteral("Routes"));
-    QCOMPARE(section->childCount(), int(routes.size()));
-    QVERIFY(section->child(0)->text(0).startsWith(QStringLiteral("Route 0")));
-    QCOMPARE(section->child(0)->text(1), MissionSummaryPanel::routeSummary(routes[0]));
-    QVERIFY(section->child(0)->text(1).contains(QStringLiteral(" s")));
+    RouteTable* table = w->summaryPanel()->routeTable();
+    QCOMPARE(table->topLevelItemCount(), int(routes.size()));
+    for (int i = 0; i < table->topLevelItemCount(); ++i) {
+      QCOMPARE(table->topLevelItem(i)->text(RouteTable::kIndex), QString::number(i));
+      QCOMPARE(table->topLevelItem(i)->toolTip(0).section('\n', 0, 0), RouteTable::routeSummary(routes[i]));
+      QVERIFY(table->topLevelItem(i)->text(RouteTable::kStart).endsWith(QStringLiteral(" s")));
+    }
   }
 
   void malformedMissionKeepsOldAndReportsJsonPath() {
@@ -102,7 +116,7 @@ class MainWindowTest : public QObject {
     QVERIFY2(all.contains(QStringLiteral("bad.json")), qPrintable(all));
     QCOMPARE(w->document()->path(), QFileInfo(good).absoluteFilePath());
     QCOMPARE(w->document()->mission().routes.size(), std::size_t(3));
-    QVERIFY(findRow(w->summaryPanel()->tree(), QStringLiteral("Route 2 “river”")));
+    QCOMPARE(w->summaryPanel()->routeTable()->topLevelItem(2)->text(RouteTable::kName), QStringLiteral("river"));
     QCOMPARE(w->recentFiles()->files(), QStringList{QFileInfo(good).absoluteFilePath()});
   }
 

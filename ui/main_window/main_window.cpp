@@ -57,7 +57,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   if (options_.autosave) {
     autosaver_ = new Autosaver(doc_, options_.recoveryDir, this);
     connect(autosaver_, &Autosaver::autosaved, this,
-            [this](const QString& p) { statusBar()->showMessage(tr("Autosaved to %1").arg(p), 4000); });
+            [this](const QString& p) { log(tr("Autosaved to %1").arg(p)); });
     connect(autosaver_, &Autosaver::autosaveFailed, this,
             [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
   }
@@ -158,7 +158,7 @@ void MainWindow::createDocks() {
   messages_->setPlaceholderText(tr("Files opened and saved, errors and autosaves appear here."));
   messagesDock_->setWidget(messages_);
   addDockWidget(Qt::BottomDockWidgetArea, messagesDock_);
-  resizeDocks({messagesDock_}, {130}, Qt::Vertical);
+  resizeDocks({messagesDock_}, {90}, Qt::Vertical);
 
   QAction* t = messagesDock_->toggleViewAction();
   t->setShortcut(QKeySequence(Qt::ALT | Qt::Key_0));
@@ -247,7 +247,6 @@ bool MainWindow::openFile(const QString& path) {
   recent_->add(doc_->path());
   rebuildRecentMenu();
   log(tr("Opened %1").arg(doc_->path()));
-  statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 3000);
   offerRecovery();
   return true;
 }
@@ -301,7 +300,6 @@ bool MainWindow::saveTo(const QString& path) {
   recent_->add(doc_->path());
   rebuildRecentMenu();
   log(tr("Saved %1").arg(doc_->path()));
-  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);
   return true;
 }
 

@@ -1,19 +1,17 @@
-// Read-only overview of the loaded mission: every section of the scenario file as a tree of
-// "property | value unit" rows, routes last with kind, law, start and duration on one line.
-// Rebuilt from MissionDocument::mission() on every missionChanged.
+// Read-only overview of the loaded mission: a title, the routes table and, below it, the tree of
+// every other parameter with units. Rebuilt from MissionDocument::mission() on missionChanged.
 #pragma once
 
 #include <QWidget>
 
-#include "core/mission/mission.hpp"
-
 class QLabel;
-class QTreeWidget;
-class QTreeWidgetItem;
+class QSplitter;
 
 namespace vizir::ui {
 
 class MissionDocument;
+class MissionParametersTree;
+class RouteTable;
 
 class MissionSummaryPanel : public QWidget {
   Q_OBJECT
@@ -21,19 +19,26 @@ class MissionSummaryPanel : public QWidget {
  public:
   explicit MissionSummaryPanel(MissionDocument* doc, QWidget* parent = nullptr);
 
-  QTreeWidget* tree() const { return tree_; }
-  /// One line per route as shown in the Routes section: "track · alignment · 535 s → 615 s".
-  static QString routeSummary(const RouteSpec& r);
+  RouteTable* routeTable() const { return routes_; }
+  MissionParametersTree* parametersTree() const { return params_; }
 
  public slots:
   void refresh();
 
- private:
-  void fill(const Mission& m);
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
 
+ private:
+  void fitRoutes();
+
+  bool userSized_ = false;
   MissionDocument* doc_;
   QLabel* title_;
-  QTreeWidget* tree_;
+  QLabel* subtitle_;
+  QLabel* routesLabel_;
+  RouteTable* routes_;
+  MissionParametersTree* params_;
+  QSplitter* splitter_;
 };
 
 }  // namespace vizir::ui

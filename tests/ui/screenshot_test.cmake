@@ -1,14 +1,10 @@
 # ctest driver: `vizir MISSION --screenshot out.png --size 800x600` exits 0 and leaves an
 # 800x600 PNG (read from the IHDR chunk) and no temporary file beside it.
-# -DVIZIR=... -DMISSION=... -DWORK=dir. Without the demo mission, a minimal valid one is used.
+# -DVIZIR=... -DMISSION=resources/missions/demo.json -DWORK=dir
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 if(NOT EXISTS "${MISSION}")
-  message(STATUS "no ${MISSION}; using a minimal mission")
-  set(MISSION ${WORK}/minimal.json)
-  file(WRITE ${MISSION} "{\"format\": \"vizir-scenario/1\", \"routes\": [{\"kind\": \"track\", "
-       "\"law\": \"alignment\", \"start_s\": 535.0, \"duration_s\": 80.0, \"start_roll_deg\": -30.0, "
-       "\"start_pitch_deg\": 20.0}]}\n")
+  message(FATAL_ERROR "no demo mission ${MISSION}")
 endif()
 set(out ${WORK}/out.png)
 execute_process(COMMAND ${VIZIR} ${MISSION} --screenshot ${out} --size 800x600 --at-time 560
@@ -31,7 +27,7 @@ if(NOT w EQUAL 800 OR NOT h EQUAL 600)
   message(FATAL_ERROR "${out} is ${w}x${h}, expected 800x600")
 endif()
 file(GLOB leftovers ${WORK}/*)
-list(REMOVE_ITEM leftovers ${out} ${WORK}/minimal.json)
+list(REMOVE_ITEM leftovers ${out})
 if(leftovers)
   message(FATAL_ERROR "temporary files left: ${leftovers}")
 endif()

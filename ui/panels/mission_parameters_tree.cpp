@@ -91,11 +91,11 @@ void MissionParametersTree::fill(const Mission& m) {
   for (std::size_t i = 0; i < c.arrays.size(); ++i) {
     const DetectorArraySpec& a = c.arrays[i];
     const QString label = a.name.empty() ? QString::number(i)
-                                         : QStringLiteral("%1 %2").arg(i).arg(QString::fromStdString(a.name));
+                                         : QStringLiteral("%1: %2").arg(i).arg(QString::fromStdString(a.name));
     row(arrays, label,
-        tr("x %1 mm, z %2 mm, half-length %3 mm, %4 zone(s)")
-            .arg(num(a.x_mm), num(a.z_mm), num(a.half_length_mm))
-            .arg(a.zones));
+        tr("x %1 mm, z %2 mm, half-length %3 mm, %4")
+            .arg(num(a.x_mm), num(a.z_mm), num(a.half_length_mm),
+                 a.zones == 1 ? tr("1 zone") : tr("%1 zones").arg(a.zones)));
   }
 
   const SpacecraftSpec& sc = m.spacecraft;

@@ -1,0 +1,44 @@
+// Read-only overview of the loaded mission: a title, the routes table and, below it, the tree of
+// every other parameter with units. Rebuilt from MissionDocument::mission() on missionChanged.
+#pragma once
+
+#include <QWidget>
+
+class QLabel;
+class QSplitter;
+
+namespace vizir::ui {
+
+class MissionDocument;
+class MissionParametersTree;
+class RouteTable;
+
+class MissionSummaryPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit MissionSummaryPanel(MissionDocument* doc, QWidget* parent = nullptr);
+
+  RouteTable* routeTable() const { return routes_; }
+  MissionParametersTree* parametersTree() const { return params_; }
+
+ public slots:
+  void refresh();
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
+ private:
+  void fitRoutes();
+
+  bool userSized_ = false;
+  MissionDocument* doc_;
+  QLabel* title_;
+  QLabel* subtitle_;
+  QLabel* routesLabel_;
+  RouteTable* routes_;
+  MissionParametersTree* params_;
+  QSplitter* splitter_;
+};
+
+}  // namespace vizir::ui

@@ -1,0 +1,69 @@
+#include "core/disturbance/disturbance_model.hpp"
+
+#include "core/disturbance/earth_constants.hpp"
+#include "core/disturbance/exponential_atmosphere.hpp"
+#include "core/disturbance/gravity_gradient.hpp"
+#include "core/disturbance/magnetic_dipole.hpp"
+#include "core/dynamics/eigen_spec.hpp"
+#include "core/util/errors.hpp"
+
+namespace vizir {
+
+DisturbanceModel::DisturbanceModel(const Eigen::Matrix3d& inertia_truth_kg_m2,
+                                   const DisturbanceSwitches& on, const AerodynamicConfig& aero,
+                                   const Eigen::Vector3d& residual_dipole_body_A_m2)
+    : inertia_kg_m2_(inertia_truth_kg_m2),
+      on_(on),
+      aero_(aero),
+      dipole_body_A_m2_(residual_dipole_body_A_m2) {
+  if (!(aero.area_m2 >= 0.0) || !(aero.cd >= 0.0))
+    throw InputError("spacecraft.drag: area_m2 and cd must be non-negative");
+}
+
+DisturbanceModel DisturbanceModel::from_spec(const SpacecraftSpec& spacecraft,
+                                             const DisturbancesSpec& disturbances) {
+  AerodynamicConfig aero = default_aerodynamic_config();
+  if (spacecraft.drag) {
+    aero.area_m2 = spacecraft.drag->area_m2;
+    aero.cd = spacecraft.drag->cd;
+    aero.cp_offset_body_m = to_eigen(spacecraft.drag->cp_offset_m);
+  }
+  DisturbanceSwitches on{disturbances.gravity_gradient, disturbances.aerodynamic,
+                         disturbances.magnetic};
+  return DisturbanceModel(to_eigen(spacecraft.inertia_kg_m2), on, aero,
+                          to_eigen(spacecraft.residual_dipole_A_m2));
+}
+
+DisturbanceEnvironment DisturbanceModel::prepare(const OrbitEnvironment& env) const {
+  DisturbanceEnvironment d;
+  d.r_eci_m = env.r_eci_m;
+  if (on_.aerodynamic) {
+    // Omega_E along ECEF Z, expressed in ECI: R_ecef_from_eci^T z.
+    const Eigen::Vector3d omega_e_eci =
+        earth::kRotationRate_rad_s * env.R_ecef_from_eci.row(2).transpose();
+    d.v_rel_eci_m_s = env.v_eci_m_s - omega_e_eci.cross(env.r_eci_m);
+    const Eigen::Vector3d r_ecef = env.R_ecef_from_eci * env.r_eci_m;
+    d.density_kg_m3 =
+        exponential_atmosphere_density_kg_m3(approximate_altitude_m(r_ecef.norm(), r_ecef.z()));
+  }
+  if (on_.magnetic) {
+    const Eigen::Vector3d r_ecef = env.R_ecef_from_eci * env.r_eci_m;
+    d.field_eci_T = env.R_ecef_from_eci.transpose() * dipole_field_ecef_T(r_ecef);
+  }
+  return d;
+}
+
+DisturbanceTorques DisturbanceModel::evaluate(const Eigen::Matrix3d& R_body_from_eci,
+                                              const DisturbanceEnvironment& denv) const {
+  DisturbanceTorques t;
+  if (on_.gravity_gradient)
+    t.gravity_gradient_N_m = gravity_gradient_torque_N_m(inertia_kg_m2_, R_body_from_eci * denv.r_eci_m);
+  if (on_.aerodynamic)
+    t.aerodynamic_N_m =
+        aerodynamic_torque_N_m(aero_, denv.density_kg_m3, R_body_from_eci * denv.v_rel_eci_m_s);
+  if (on_.magnetic)
+    t.magnetic_N_m = magnetic_torque_N_m(dipole_body_A_m2_, R_body_from_eci * denv.field_eci_T);
+  return t;
+}
+
+}  // namespace vizir

@@ -61,7 +61,7 @@ ClosedLoop::ClosedLoop(const SpacecraftSpec& spacecraft, const ControllerSpec& c
     : body_(truth_inertia(spacecraft)),
       controller_(controller_inertia(spacecraft, disturbances),
                   controller_gains(controller, controller_inertia(spacecraft, disturbances)),
-                  options.gravity_gradient_estimate),
+                  options.gravity_gradient_estimate.value_or(disturbances.gravity_gradient)),
       disturbances_(DisturbanceModel::from_spec(spacecraft, disturbances)),
       wheels_(make_wheels(spacecraft, options.wheel_friction_1_s)),
       torquer_{spacecraft.max_torque_N_m, spacecraft.min_torque_N_m},
@@ -219,9 +219,17 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
       orbit_now = environment_(te);
       env_b = disturbances_.prepare(orbit_now);
       x = rk4_step(x, ts, te - ts, deriv);
-      if (wheels_) {  // keep the momenta inside the limit the integrator may overshoot
+      if (wheels_) {
+        // A wheel that reached its momentum limit inside the step stops there: remove the
+        // overshoot from the wheel and the matching reaction from the body, so that the total
+        // momentum K = J omega + W h is unchanged by the correction.
         const double hmax = wheels_->config().max_momentum_N_m_s;
-        x.h_wheels_N_m_s = x.h_wheels_N_m_s.cwiseMax(-hmax).cwiseMin(hmax);
+        const WheelVector clamped = x.h_wheels_N_m_s.cwiseMax(-hmax).cwiseMin(hmax);
+        const WheelVector excess = x.h_wheels_N_m_s - clamped;
+        if (excess.cwiseAbs().maxCoeff() > 0.0) {
+          x.w_body_eci_rad_s += body_.inertia_inverse() * wheels_->body_momentum(excess);
+          x.h_wheels_N_m_s = clamped;
+        }
       }
       env_now = env_b;
       ++sum.integration_steps;

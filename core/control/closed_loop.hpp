@@ -37,7 +37,9 @@ struct ClosedLoopOptions {
   std::optional<Eigen::Vector3d> initial_rate_error_deg_s;
   /// Output every this many seconds (a multiple of controller.period_s); unset: every period.
   std::optional<double> output_step_s;
-  bool gravity_gradient_estimate = true;  ///< the controller's M_ext_est (000 eq 7)
+  /// The controller's M_ext_est (000 eq 7): gravity gradient with J_ctrl. Unset: on exactly
+  /// when the gravity-gradient disturbance is simulated (disturbances.gravity_gradient).
+  std::optional<bool> gravity_gradient_estimate;
   double wheel_friction_1_s = 0.0;        ///< viscous friction of every wheel (1/s)
   std::function<void(double fraction_done)> progress;
   std::atomic<bool>* cancel = nullptr;

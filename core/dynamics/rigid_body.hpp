@@ -16,6 +16,7 @@ class RigidBody {
       : inertia_kg_m2_(inertia_kg_m2), inertia_inv_(inertia_kg_m2.inverse()) {}
 
   const Eigen::Matrix3d& inertia_kg_m2() const { return inertia_kg_m2_; }
+  const Eigen::Matrix3d& inertia_inverse() const { return inertia_inv_; }
 
   /// omega' (rad/s^2, body axes) from seed 000 eq 6.
   Eigen::Vector3d angular_acceleration(const Eigen::Vector3d& w_body_eci_rad_s,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/dynamics/eigen_spec.hpp"
 #include "core/util/errors.hpp"
 #include "tests/core/control/closed_loop_support.hpp"
 
@@ -261,6 +262,34 @@ TEST(ClosedLoop, ProgressCancelAndOutputStep) {
   const ClosedLoopResult rc = loop2.run(0.0, 100.0);
   EXPECT_TRUE(rc.cancelled);
   EXPECT_LT(rc.samples.back().t_s, 60.0);
+}
+
+}  // namespace
+}  // namespace vizir
+
+namespace vizir {
+namespace {
+
+TEST(ClosedLoop, InertiaErrorIsOnlyInTheController) {
+  test::IdealSetup s;
+  s.disturbances.inertia_error_kg_m2 = {{{0.05, 0.01, 0.0}, {0.01, -0.03, 0.0}, {0.0, 0.0, 0.02}}};
+  ClosedLoopOptions o;
+  o.initial_attitude_error_deg = Eigen::Vector3d(2.0, -1.0, 1.0);
+  const auto ref = test::constant_rate_reference(0.5 * M_PI / 180 * Eigen::Vector3d(1, 1, 0).normalized());
+  const ClosedLoop loop(s.spacecraft, s.controller, s.disturbances, s.simulation, ref, test::circular_orbit(), o);
+  EXPECT_LT((loop.inertia_truth_kg_m2() - test::seed_inertia()).norm(), 1e-15);
+  EXPECT_NEAR(loop.controller().inertia_kg_m2()(0, 0), 0.65, 1e-15);
+  EXPECT_NEAR(loop.controller().inertia_kg_m2()(0, 1), -0.008, 1e-15);
+  const ClosedLoopResult r = loop.run(0.0, 200.0);
+  // The unmodelled inertia torque of 000 §3.2 (M_in; here steady, w_rel = 0, w_ref' = 0):
+  // J w_rel' + k_w w_rel + k_a S = -w x (dJ w), so the steady error is alpha = -w x dJ w / (2 k_a).
+  // (With dJ = 0 this setup converges below 1e-9 rad: TracksConstantRateReference.)
+  const ClosedLoopSample& last = r.samples.back();
+  Eigen::Matrix3d dj = to_eigen(s.disturbances.inertia_error_kg_m2);
+  const Eigen::Vector3d w = last.w_body_eci_rad_s;
+  const Eigen::Vector3d expected = -w.cross(dj * w) / (2 * loop.controller().gains().k_a_N_m);
+  EXPECT_GT(expected.norm(), 1e-6);
+  EXPECT_LT((last.error_rotation_vector_rad - expected).norm(), 0.02 * expected.norm());
 }
 
 }  // namespace

@@ -24,8 +24,9 @@ TEST(ClosedLoop, ConvergesFromFiveDegreesWithConstantReference) {
   DisturbancesSpec dist;
   dist.gravity_gradient = dist.aerodynamic = false;
   SimulationSpec sim;
-  const ClosedLoop loop(sc, ctrl, dist, sim, test::constant_reference(), test::circular_orbit(),
-                        ClosedLoopOptions{Eigen::Vector3d(3.0, -3.0, 2.6458), Eigen::Vector3d::Zero()});
+  ClosedLoopOptions o;
+  o.initial_attitude_error_deg = Eigen::Vector3d(3.0, -3.0, 2.6458);  // |.| = 5 deg
+  const ClosedLoop loop(sc, ctrl, dist, sim, test::constant_reference(), test::circular_orbit(), o);
   const ClosedLoopResult r = loop.run(0.0, 300.0);
   ASSERT_FALSE(r.samples.empty());
   EXPECT_NEAR(r.samples.front().attitude_error_rad, 5.0 * kDeg, 1e-4);

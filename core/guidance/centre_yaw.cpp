@@ -1,5 +1,6 @@
 #include "core/guidance/centre_yaw.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace vizir {

@@ -166,6 +166,7 @@ void parseSpacecraft(const Json* v, SpacecraftSpec& s, Diagnostics& d) {
   r.number("max_torque_N_m", s.max_torque_N_m);
   r.number("min_torque_N_m", s.min_torque_N_m);
   r.number("max_rate_deg_s", s.max_rate_deg_s);
+  r.number("max_off_nadir_deg", s.max_off_nadir_deg);
   r.vec3("residual_dipole_A_m2", s.residual_dipole_A_m2);
   if (const Json* w = r.get("wheels")) {
     ObjectReader wr(w, r.pathOf("wheels"), d);

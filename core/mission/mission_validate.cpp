@@ -215,6 +215,7 @@ void checkSpacecraft(Checker& c, const SpacecraftSpec& s) {
                                        numberText(s.max_torque_N_m));
   }
   if (s.max_rate_deg_s) c.positive(p + "/max_rate_deg_s", *s.max_rate_deg_s);
+  c.range(p + "/max_off_nadir_deg", s.max_off_nadir_deg, 0.0, 85.0, "off-nadir limit", true);
   c.finite3(p + "/residual_dipole_A_m2", s.residual_dipole_A_m2);
   if (s.wheels) {
     const std::string w = p + "/wheels";

@@ -75,6 +75,7 @@ Json spacecraftJson(const SpacecraftSpec& s) {
   j["max_torque_N_m"] = s.max_torque_N_m;
   j["min_torque_N_m"] = s.min_torque_N_m;
   if (s.max_rate_deg_s) j["max_rate_deg_s"] = *s.max_rate_deg_s;
+  j["max_off_nadir_deg"] = s.max_off_nadir_deg;
   if (s.wheels) {
     Json w;
     w["axes"] = Json::array();

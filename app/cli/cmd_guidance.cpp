@@ -1,0 +1,47 @@
+// vizir-cli guidance SCENARIO --out guidance.csv [--step S] [--route N]
+#include <iostream>
+
+#include "app/cli/command.hpp"
+#include "app/cli/progress_printer.hpp"
+#include "core/guidance/guidance_csv.hpp"
+#include "core/guidance/guidance_plan.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/mission/mission_json.hpp"
+
+namespace vizir::cli {
+namespace {
+
+int runGuidance(const std::vector<std::string>& argv) {
+  const Args args(argv, {"out", "step", "route"}, {});
+  if (args.positional().size() != 1)
+    throw InputError("usage: vizir-cli guidance SCENARIO --out guidance.csv (see --help)");
+  const Mission mission = loadMission(args.positional()[0]);
+  const double step = args.number("step", 0.1, 1e-4, 3600.0);
+  const std::string out_path = args.value("out").value_or("guidance.csv");
+  GuidanceOptions options;
+  if (args.has("route")) options.only_route = args.integer("route", 0, 0, 1 << 20);
+  const Progress progress = terminalProgress("guidance");
+  const auto plan = GuidancePlan::compute(mission, options, progress);
+  AtomicOutputFile out(out_path);
+  writeCsvHeader(out.stream(), guidanceCsvColumns());
+  for (const RouteGuidance& route : plan->routes())
+    for (double t : outputTimes(route.t0_s, route.t1_s, step))
+      writeCsvRow(out.stream(), guidanceCsvRow(plan->sample(route, t), plan->environment().camera()));
+  out.commit();
+  endProgress();
+  return 0;
+}
+
+const CommandRegistration kGuidance{Command{
+    "guidance", "guidance laws for every route: attitude, rate, acceleration (CSV)",
+    "usage: vizir-cli guidance SCENARIO [--out guidance.csv] [--step S] [--route N]\n\n"
+    "Computes each route's guidance law (track: zero_pitch, alignment; orthodromic:\n"
+    "route_following) and writes one row every S seconds (default 0.1) from the route's start\n"
+    "to its end, with the columns of interfaces.md (t_s, route, r/v ECEF, q_cam_from_ecef,\n"
+    "q_cam_from_eci, w_cam_eci, eps_cam_eci, target lat/lon/h) followed by ours (README).\n"
+    "--route N computes route N only. A route that cannot be imaged (out of reach, sight line\n"
+    "off the Earth) is reported with its time, exit status 2, and no file is written.\n",
+    runGuidance}};
+
+}  // namespace
+}  // namespace vizir::cli

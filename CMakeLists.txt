@@ -5,6 +5,16 @@ project(Vizir VERSION 0.1.0 LANGUAGES CXX)
 # that build is the proof that core/ is Qt-free.
 option(VIZIR_GUI "Build the Qt GUI, the 3D scene and the osmesa platform plugin" ON)
 option(VIZIR_FUZZ "Build the libFuzzer scenario-parser target (needs clang)" OFF)
+if(VIZIR_FUZZ)
+  # Coverage instrumentation and sanitizers for everything; the libFuzzer main is linked into
+  # tests/fuzz's scenario_fuzzer only. See scripts/fuzz.sh.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VIZIR_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -16,6 +16,7 @@ gtest_discover_tests(vizir_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cor
 
 add_subdirectory(app)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 if(VIZIR_GUI)
   add_subdirectory(ui)
 endif()

@@ -1,0 +1,129 @@
+// Deterministic fuzz smoke test for the ordinary build (no libFuzzer): feeds the fuzz target
+// every file under the given directories, then N seeded mutations of them (bit flips,
+// truncations, byte insertions and deletions, JSON-token and number substitutions).
+// Usage: scenario_fuzz_replay [--mutations N] [--seed S] DIR_OR_FILE...
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+
+namespace {
+
+/// splitmix64: the same sequence on every platform (std distributions are not portable).
+struct Rng {
+  uint64_t s;
+  uint64_t next() {
+    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  size_t below(size_t n) { return n == 0 ? 0 : static_cast<size_t>(next() % n); }
+};
+
+const char* const kTokens[] = {
+    "{", "}", "[", "]", ",", ":", "\"", "null", "true", "false", "0", "-0", "-1", "1e999",
+    "-1e999", "1e308", "5e-324", "91", "360", "-180", "0.5", "1.5", "2147483648", "128",
+    "\"kind\"", "\"track\"", "\"orthodromic\"", "\"curve\"", "\"area\"", "\"stereo\"",
+    "\"keplerian\"", "\"sun_synchronous\"", "\"optimal\"", "\"route_following\"", "\"zero_pitch\"",
+    "\"points_deg\"", "\"duration_s\"", "\"wheels\"", "\"drag\"", "\"\\u0000\"", "\"\\ud800\"",
+    "[[0,0],[0,0]]", "[1,0,0]", "{}", "[]"};
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string mutate(std::string s, Rng& rng) {
+  const int steps = 1 + static_cast<int>(rng.below(4));
+  for (int k = 0; k < steps; ++k) {
+    const size_t pos = rng.below(s.size() + 1);
+    switch (rng.below(7)) {
+      case 0:  // bit flip
+        if (!s.empty()) s[std::min(pos, s.size() - 1)] ^= static_cast<char>(1u << rng.below(8));
+        break;
+      case 1:  // truncation
+        s.resize(pos);
+        break;
+      case 2:  // random byte insertion
+        s.insert(pos, 1, static_cast<char>(rng.below(256)));
+        break;
+      case 3:  // deletion of a short run
+        s.erase(std::min(pos, s.size()), 1 + rng.below(8));
+        break;
+      case 4:  // token insertion
+        s.insert(pos, kTokens[rng.below(sizeof kTokens / sizeof *kTokens)]);
+        break;
+      case 5: {  // replace the number at or after pos by an interesting token
+        const size_t b = s.find_first_of("-0123456789", pos);
+        if (b == std::string::npos) break;
+        const size_t e = s.find_first_not_of("-+.eE0123456789", b);
+        s.replace(b, (e == std::string::npos ? s.size() : e) - b,
+                  kTokens[rng.below(sizeof kTokens / sizeof *kTokens)]);
+        break;
+      }
+      default: {  // duplicate a chunk elsewhere
+        const size_t from = rng.below(s.size() + 1), len = rng.below(64);
+        s.insert(pos, s.substr(from, len));
+        break;
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  size_t mutations = 20000;
+  uint64_t seed = 20260320;
+  std::vector<std::string> inputs;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--mutations" && i + 1 < argc)
+      mutations = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--seed" && i + 1 < argc)
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    else
+      inputs.push_back(a);
+  }
+  std::vector<std::string> corpus;
+  for (const auto& in : inputs) {
+    const std::filesystem::path p(in);
+    if (std::filesystem::is_directory(p)) {
+      std::vector<std::filesystem::path> files;
+      for (const auto& e : std::filesystem::recursive_directory_iterator(p))
+        if (e.is_regular_file()) files.push_back(e.path());
+      std::sort(files.begin(), files.end());  // directory order is not deterministic
+      for (const auto& f : files) corpus.push_back(readFile(f));
+    } else if (std::filesystem::is_regular_file(p)) {
+      corpus.push_back(readFile(p));
+    } else {
+      std::fprintf(stderr, "scenario_fuzz_replay: no such file or directory: %s\n", in.c_str());
+      return 2;
+    }
+  }
+  if (corpus.empty()) {
+    std::fprintf(stderr, "scenario_fuzz_replay: no input files\n");
+    return 2;
+  }
+  for (const auto& c : corpus)
+    LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(c.data()), c.size());
+  Rng rng{seed};
+  for (size_t i = 0; i < mutations; ++i) {
+    const std::string m = mutate(corpus[rng.below(corpus.size())], rng);
+    LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(m.data()), m.size());
+  }
+  std::printf("scenario_fuzz_replay: %zu files, %zu mutations, no failure\n", corpus.size(),
+              mutations);
+  return 0;
+}

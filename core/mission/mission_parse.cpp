@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/mission/mission_detail.hpp"
@@ -353,6 +354,53 @@ void parseRoutes(const Json* v, std::vector<RouteSpec>& routes, Diagnostics& d) 
     parseRoute((*v)[i], childPath("/routes", i), routes[i], d);
 }
 
+/// Parses `text`, recording every key that appears twice in one object (nlohmann keeps the
+/// last silently, which would hide a typo-level mistake) with its path.
+Json parseRejectingDuplicates(const std::string& text, Diagnostics& d) {
+  struct Frame {
+    bool object = false;
+    std::string key;   // object: the key being read
+    size_t count = 0;  // array: elements started so far
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> stack;
+  auto elementStarts = [&] {
+    if (!stack.empty() && !stack.back().object) ++stack.back().count;
+  };
+  auto containerPath = [&] {
+    std::string path;
+    for (size_t i = 0; i + 1 < stack.size(); ++i)
+      path = stack[i].object ? childPath(path, stack[i].key) : childPath(path, stack[i].count - 1);
+    return path;
+  };
+  const Json::parser_callback_t cb = [&](int, Json::parse_event_t ev, Json& parsed) {
+    switch (ev) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        elementStarts();
+        stack.push_back(Frame{ev == Json::parse_event_t::object_start, {}, 0, {}});
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        if (!stack.empty()) stack.pop_back();
+        break;
+      case Json::parse_event_t::key:
+        if (!stack.empty() && stack.back().object && parsed.is_string()) {
+          Frame& f = stack.back();
+          f.key = parsed.get<std::string>();
+          if (!f.keys.insert(f.key).second)
+            d.add(childPath(containerPath(), f.key), "duplicate key (only one value may be given)");
+        }
+        break;
+      case Json::parse_event_t::value:
+        elementStarts();
+        break;
+    }
+    return true;
+  };
+  return Json::parse(text, cb);
+}
+
 }  // namespace
 
 void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_document) {
@@ -363,7 +411,7 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
   }
   Json doc;
   try {
-    doc = Json::parse(text);
+    doc = parseRejectingDuplicates(text, d);
   } catch (const Json::parse_error& e) {
     // e.byte: 1-based index of the character at which the parser stopped.
     const size_t pos = e.byte == 0 ? 0 : e.byte - 1;

@@ -54,6 +54,7 @@ set(VIZIR_MALFORMED
   "wrong_format|/format: unsupported format .vizir-scenario/2."
   "unknown_route_kind|/routes/1/kind: unknown route kind .orthodromik."
   "controller_mixture|/controller: give either k_a_N_m and k_w_N_m_s or bandwidth_hz and damping, not a mixture"
+  "duplicate_key|/routes/2/law: duplicate key"
   "multiple_errors|/camera/focal_length_m: must be > 0.*multiple_errors\\.json: /routes/1/points_deg/0: latitude 91")
 foreach(entry IN LISTS VIZIR_MALFORMED)
   string(FIND "${entry}" "|" bar)

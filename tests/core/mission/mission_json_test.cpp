@@ -369,3 +369,20 @@ RC_GTEST_PROP(ScenarioProperty, RandomValidMissionsRoundTrip, ()) {
 
 }  // namespace
 }  // namespace vizir
+
+namespace vizir {
+namespace {
+
+TEST(ScenarioErrors, DuplicateKeysAreErrorsWithTheirPath) {
+  std::string text = baseScenario().dump();
+  // The same key twice at top level and inside routes/1 (after an array and nested objects).
+  text.replace(text.find("\"format\""), 0, "\"ellipsoid\": \"wgs84\", ");
+  text.replace(text.find("\"law\":\"optimal\""), 0, "\"law\":\"route_following\",");
+  const auto e = errorsOf(text);
+  ASSERT_EQ(e.size(), 2u) << (e.empty() ? "" : e[0]);
+  EXPECT_EQ(e[0], "m.json: /ellipsoid: duplicate key (only one value may be given)");
+  EXPECT_EQ(e[1], "m.json: /routes/1/law: duplicate key (only one value may be given)");
+}
+
+}  // namespace
+}  // namespace vizir

@@ -79,7 +79,7 @@ Eigen::Matrix3d EarthRotation::R_cirs_from_eci(double t_s) const {
 }
 
 double EarthRotation::earthRotationAngle_rad(double t_s) const {
-  const JulianDate2 ut1 = clock_.ut1(t_s);
+  const JulianDate2 ut1 = clock_.ut1Split(t_s);
   return eraEra00(ut1.jd1, ut1.jd2);
 }
 
@@ -89,7 +89,7 @@ Eigen::Matrix3d EarthRotation::R_ecef_from_eci(double t_s) const {
   double rc2i[3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) rc2i[i][j] = rc2i_e(i, j);
-  const double era = eraEra00(ts.ut1.jd1, ts.ut1.jd2);
+  const double era = earthRotationAngle_rad(t_s);  // precise split: smooth to 1e-15 rad
   const double sp = eraSp00(ts.tt.jd1, ts.tt.jd2);
   double rpom[3][3], rc2t[3][3];
   eraPom00(0.0, 0.0, sp, rpom);

@@ -6,6 +6,7 @@
 
 #include "core/frames/eci_ecef.hpp"
 #include "core/guidance/centre_yaw.hpp"
+#include "core/guidance/local_orbital_frame.hpp"
 #include "core/imaging/sight.hpp"
 #include "core/math/quaternion_kinematics.hpp"
 #include "core/util/errors.hpp"
@@ -47,8 +48,8 @@ Eigen::Vector3d alignmentRate(const GuidanceEnvironment& env, const SpacecraftSa
 
 Eigen::Quaterniond trackStartAttitude(const GuidanceEnvironment& env, const SpacecraftSample& s,
                                       double pitch_rad, double roll_rad,
-                                      std::optional<double> yaw_rad) {
-  const Eigen::Matrix3d R_ecef_from_orb = s.R_ecef_from_eci * s.R_orbital_from_eci.transpose();
+                                      std::optional<double> yaw_rad, VerticalKind vertical) {
+  const Eigen::Matrix3d R_ecef_from_orb = R_ecef_from_orbital(s, vertical, env.ellipsoid());
   const Eigen::Matrix3d R_orb_from_cam =
       R_orbital_from_cam({pitch_rad, roll_rad, yaw_rad.value_or(0.0)});
   Eigen::Matrix3d R_ecef_from_cam = R_ecef_from_orb * R_orb_from_cam;
@@ -74,12 +75,14 @@ AlignmentLaw::AlignmentLaw(const GuidanceEnvironment& env,
                            const Eigen::Quaterniond& q_start_cam_from_ecef, int reference_array,
                            double t0_s, double t1_s, double step_s)
     : env_(env), reference_array_(reference_array), step_s_(step_s) {
-  // Nodes from one step before t0 (a backward step) to past t1 + the stencil margin.
+  // Nodes from the stencil margin before t0 (integrated backward) to past t1 + the margin.
   const int n_after = static_cast<int>(std::ceil((t1_s - t0_s + 4 * kStencilStep_s) / step_s)) + 1;
-  t_first_ = t0_s - step_s;
+  const int n_before = static_cast<int>(std::ceil(4 * kStencilStep_s / step_s));
+  t_first_ = t0_s - n_before * step_s;
   const Eigen::Vector4d q0 = toWxyz(q_start_cam_from_ecef);
-  nodes_.push_back(rk4Step(t0_s, q0, -step_s));
-  nodes_.push_back(q0);
+  nodes_.assign(n_before + 1, q0);
+  for (int k = n_before - 1; k >= 0; --k)
+    nodes_[k] = rk4Step(t_first_ + (k + 1) * step_s, nodes_[k + 1], -step_s);
   for (int k = 0; k < n_after; ++k)
     nodes_.push_back(rk4Step(t0_s + k * step_s, nodes_.back(), step_s));
 }

@@ -29,7 +29,8 @@ Eigen::Vector3d alignmentRate(const GuidanceEnvironment& env, const SpacecraftSa
 /// the yaw of the exact eq 3.22 when `yaw_rad` is empty.
 Eigen::Quaterniond trackStartAttitude(const GuidanceEnvironment& env, const SpacecraftSample& s,
                                       double pitch_rad, double roll_rad,
-                                      std::optional<double> yaw_rad);
+                                      std::optional<double> yaw_rad,
+                                      VerticalKind vertical = VerticalKind::Geocentric);
 
 class AlignmentLaw : public AttitudeLaw {
  public:

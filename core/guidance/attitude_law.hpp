@@ -1,6 +1,6 @@
 // One interface for every guidance law: the camera attitude relative to the Earth as a function
 // of time. Rates and accelerations are not the law's business: sampleLaw() differentiates the
-// attitude (5-point stencils, error ~1e-14 rad/s) at nodes and joins the nodes into a C2
+// attitude (5-point stencils, error ~1e-13 rad/s) at nodes and joins the nodes into a C2
 // AttitudeTrack, so that the rate and acceleration published are exactly those of the attitude
 // published (001: Lambda' = Lambda o w / 2 holds along the track by construction).
 #pragma once
@@ -22,8 +22,10 @@ class AttitudeLaw {
   virtual double validTo_s() const = 0;
 };
 
-/// Half-width of the differentiation stencil, s; laws must be valid 2 * this beyond the route.
-constexpr double kStencilStep_s = 0.05;
+/// Step of the differentiation stencil, s; laws must be valid 2 * this beyond the route.
+/// 0.2 s keeps the truncation below 2e-11 rad/s for rates up to 0.05 rad/s while amplifying
+/// rounding noise in the attitude by only ~6 (rate) and ~90 (acceleration) per second.
+constexpr double kStencilStep_s = 0.2;
 
 /// Nodes every `node_step_s` over [t0_s, t1_s] (the last node at t1 exactly), each with the
 /// attitude and its derivatives, joined into a track of q_cam_from_ecef and w_cam_ecef.

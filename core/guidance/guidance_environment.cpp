@@ -17,10 +17,11 @@ MissionClock clockOf(const Mission& m) {
 
 }  // namespace
 
-GuidanceEnvironment::GuidanceEnvironment(const Mission& mission, double t0_s, double t1_s)
+GuidanceEnvironment::GuidanceEnvironment(const Mission& mission, double t0_s, double t1_s,
+                                         std::optional<Ellipsoid> earth)
     : clock_(clockOf(mission)),
       earth_(clock_),
-      ellipsoid_(Ellipsoid::fromKind(mission.ellipsoid)),
+      ellipsoid_(earth ? *earth : Ellipsoid::fromKind(mission.ellipsoid)),
       camera_(Camera::fromSpec(mission.camera)),
       ephemeris_(makeEphemeris(mission.orbit, clock_, t0_s, t1_s, mission.ellipsoid)) {
   earth_.prepare(t0_s - 60.0, t1_s + 60.0);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "core/earth/ellipsoid.hpp"
 #include "core/frames/earth_rotation.hpp"
@@ -30,7 +31,9 @@ struct SpacecraftSample {
 class GuidanceEnvironment {
  public:
   /// Prepares the ephemeris and Earth rotation for [t0_s, t1_s] (seconds from the epoch).
-  GuidanceEnvironment(const Mission& mission, double t0_s, double t1_s);
+  /// `earth` overrides the mission's ellipsoid (tests against references on other ellipsoids).
+  GuidanceEnvironment(const Mission& mission, double t0_s, double t1_s,
+                      std::optional<Ellipsoid> earth = std::nullopt);
 
   SpacecraftSample at(double t_s) const;
   const Ellipsoid& ellipsoid() const { return ellipsoid_; }

@@ -58,12 +58,13 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
         if (spec.start_pitch_deg != 0.0 || spec.start_yaw_deg)
           throw InputError("law zero_pitch holds pitch 0 and sets the yaw itself: "
                            "start_pitch_deg must be 0 and start_yaw_deg absent");
-        rg.law = std::make_shared<ZeroPitchLaw>(env, roll, rg.t0_s, rg.t1_s);
+        rg.law = std::make_shared<ZeroPitchLaw>(env, roll, rg.t0_s, rg.t1_s, spec.vertical);
         break;
       case LawKind::Alignment: {
         std::optional<double> yaw;
         if (spec.start_yaw_deg) yaw = *spec.start_yaw_deg * kDegToRad;
-        const Eigen::Quaterniond q0 = trackStartAttitude(env, env.at(rg.t0_s), pitch, roll, yaw);
+        const Eigen::Quaterniond q0 =
+            trackStartAttitude(env, env.at(rg.t0_s), pitch, roll, yaw, spec.vertical);
         rg.law = std::make_shared<AlignmentLaw>(env, q0, spec.reference_array, rg.t0_s, rg.t1_s);
         break;
       }

@@ -41,9 +41,11 @@ RouteFollowingLaw::RouteFollowingLaw(const GuidanceEnvironment& env, const Route
                                      double t0_s, double max_duration_s, double max_off_nadir_rad,
                                      double step_s)
     : env_(env), curve_(curve), max_off_nadir_rad_(max_off_nadir_rad), step_s_(step_s) {
-  t_first_ = t0_s - step_s;
-  s_nodes_.push_back(rk4Step(t0_s, 0.0, -step_s));
-  s_nodes_.push_back(0.0);
+  const int n_before = static_cast<int>(std::ceil(4 * kStencilStep_s / step_s));
+  t_first_ = t0_s - n_before * step_s;
+  s_nodes_.assign(n_before + 1, 0.0);
+  for (int k = n_before - 1; k >= 0; --k)
+    s_nodes_[k] = rk4Step(t_first_ + (k + 1) * step_s, s_nodes_[k + 1], -step_s);
   const double length = curve.length_m();
   const double margin = 4 * kStencilStep_s + step_s;
   double t = t0_s;

@@ -117,6 +117,10 @@ struct SimulationSpec {
 
 enum class RouteKind { Track, Orthodromic, Curve, Area, Stereo };
 
+/// The "up" of a track route's orbital frame: the geocentric radius (002 §2.1, the default) or
+/// the ellipsoid normal (geodetic nadir, as Orekit's NadirPointing).
+enum class VerticalKind { Geocentric, Geodetic };
+
 /// Guidance laws (interfaces.md): track routes take zero_pitch, alignment (default), optimal;
 /// path-following routes take route_following (default) or optimal.
 enum class LawKind { ZeroPitch, Alignment, Optimal, RouteFollowing };
@@ -132,6 +136,7 @@ struct RouteSpec {
   double start_roll_deg = 0.0;
   double start_pitch_deg = 0.0;
   std::optional<double> start_yaw_deg;
+  VerticalKind vertical = VerticalKind::Geocentric;
   // orthodromic, curve
   std::vector<LatLonDeg> points_deg;
   double height_m = 0.0;

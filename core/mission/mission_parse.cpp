@@ -235,7 +235,7 @@ void parseSimulation(const Json* v, SimulationSpec& s, Diagnostics& d) {
 
 // ---- routes -----------------------------------------------------------------------------------
 
-const KeyList kTrackKeys{"start_roll_deg", "start_pitch_deg", "start_yaw_deg"};
+const KeyList kTrackKeys{"start_roll_deg", "start_pitch_deg", "start_yaw_deg", "vertical"};
 const KeyList kPathKeys{"points_deg", "height_m"};  // orthodromic and curve
 const KeyList kAreaKeys{"polygon_deg", "strip_overlap"};
 const KeyList kStereoKeys{"target_deg", "convergence_deg"};
@@ -318,6 +318,16 @@ void parseRoute(const Json& v, const std::string& path, RouteSpec& rt, Diagnosti
       if (const Json* x = r.require("start_pitch_deg"))
         readNumber(*x, r.pathOf("start_pitch_deg"), d, rt.start_pitch_deg);
       r.number("start_yaw_deg", rt.start_yaw_deg);
+      if (const Json* x = r.get("vertical")) {
+        std::string s;
+        if (readString(*x, r.pathOf("vertical"), d, s)) {
+          if (s == "geocentric" || s == "geodetic")
+            rt.vertical = s == "geodetic" ? VerticalKind::Geodetic : VerticalKind::Geocentric;
+          else
+            d.add(r.pathOf("vertical"),
+                  "unknown vertical \"" + s + "\" (expected geocentric or geodetic)");
+        }
+      }
       break;
     case RouteKind::Orthodromic:
     case RouteKind::Curve:

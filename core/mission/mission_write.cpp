@@ -119,6 +119,7 @@ Json routeJson(const RouteSpec& r) {
       j["start_roll_deg"] = r.start_roll_deg;
       j["start_pitch_deg"] = r.start_pitch_deg;
       if (r.start_yaw_deg) j["start_yaw_deg"] = *r.start_yaw_deg;
+      j["vertical"] = r.vertical == VerticalKind::Geodetic ? "geodetic" : "geocentric";
       break;
     case RouteKind::Orthodromic:
     case RouteKind::Curve:

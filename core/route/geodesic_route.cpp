@@ -1,6 +1,7 @@
 #include "core/route/geodesic_route.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/earth/constants.hpp"
 #include "core/util/errors.hpp"
@@ -30,8 +31,21 @@ Eigen::Vector3d GeodesicRoute::point_ecef_m(double s_m) const {
 }
 
 Eigen::Vector3d GeodesicRoute::tangent_ecef(double s_m) const {
-  const double ds = 0.5;
-  return (point_ecef_m(s_m + ds) - point_ecef_m(s_m - ds)) / (2.0 * ds);
+  if (height_m_ == 0.0) {
+    // On the surface the geodesic's unit tangent is the azimuth direction in the local
+    // north-east plane, exact to rounding (noise ~1e-16: guidance rates are differentiated).
+    double azi = 0.0;
+    const Geodetic g = geodeticAt(s_m, &azi);
+    const double sl = std::sin(g.lat_rad), cl = std::cos(g.lat_rad);
+    const double so = std::sin(g.lon_rad), co = std::cos(g.lon_rad);
+    const Eigen::Vector3d north(-sl * co, -sl * so, cl), east(-so, co, 0.0);
+    return std::cos(azi) * north + std::sin(azi) * east;
+  }
+  // Lifted curve: fourth-order central difference over 50 m (truncation ~(ds/R)^4, rounding
+  // ~2e-11 in direction).
+  const double ds = 50.0;
+  return (point_ecef_m(s_m - 2 * ds) - 8.0 * point_ecef_m(s_m - ds) + 8.0 * point_ecef_m(s_m + ds) -
+          point_ecef_m(s_m + 2 * ds)) / (12.0 * ds);
 }
 
 }  // namespace vizir

@@ -19,7 +19,7 @@ class GeodesicRoute : public RouteCurve {
                 double lon2_rad, double height_m);
   double length_m() const override { return length_m_; }
   Eigen::Vector3d point_ecef_m(double s_m) const override;
-  /// Central difference over 1 m of point_ecef_m: error ~1e-9 in direction.
+  /// Exact unit tangent on the surface; a fourth-order difference for a height.
   Eigen::Vector3d tangent_ecef(double s_m) const override;
   double height_m() const override { return height_m_; }
   /// Geodetic position at s (radians) and forward azimuth (radians, clockwise from north).

@@ -29,6 +29,8 @@ MissionClock::MissionClock(const JulianDate2& epoch_utc) : epoch_utc_(epoch_utc)
     throw InputError("epoch rejected by ERFA (eraUtctai)");
   tai_epoch_jd2_ = (a1 - kJ2000Jd) + a2;
   dat_epoch_s_ = datAtUtc(epoch_utc.jd1, epoch_utc.jd2);
+  epoch_utc_day_ = std::floor(epoch_utc.jd2);
+  epoch_utc_frac_ = epoch_utc.jd2 - epoch_utc_day_;
 
   // Find the first month start after the epoch where TAI-UTC changes (leap seconds are inserted
   // at the end of a month), scanning ~30 years. The fast span ends at 0h UTC of the day before
@@ -82,6 +84,14 @@ JulianDate2 MissionClock::ut1(double t_s) const {
   // eraUtcut1(utc, dut1 = 0): UT1 = TAI + (dut1 - dat), dat from the UTC date.
   const JulianDate2 a = tai(t_s);
   return JulianDate2{kJ2000Jd, a.jd2 - taiMinusUtc_s(t_s) / kSecondsPerDay};
+}
+
+JulianDate2 MissionClock::ut1Split(double t_s) const {
+  if (inFast(t_s))
+    return JulianDate2{epoch_utc_.jd1 + epoch_utc_day_, epoch_utc_frac_ + t_s / kSecondsPerDay};
+  const JulianDate2 u = ut1(t_s);
+  const double day = std::floor(u.jd2);
+  return JulianDate2{u.jd1 + day, u.jd2 - day};
 }
 
 MissionClock::TtUt1 MissionClock::ttUt1(double t_s) const { return TtUt1{tt(t_s), ut1(t_s)}; }

@@ -30,6 +30,11 @@ struct MissionClock {
   JulianDate2 utc(double t_s) const;
   /// UT1 with UT1 - UTC = 0 (see header comment).
   JulianDate2 ut1(double t_s) const;
+  /// The same instant split as (J2000 + whole days of the epoch, day fraction + t/86400): the
+  /// same date, but jd2 keeps ~1e-11 s instead of the ~1.6e-7 s of "days since J2000 + t"
+  /// (the Earth rotation angle then stays smooth to 1e-15 rad between neighbouring samples,
+  /// instead of jumping by 1e-11 rad, which is 4 mm/s of ECEF velocity noise in a derivative).
+  JulianDate2 ut1Split(double t_s) const;
   /// TAI - UTC at the instant, s (eraDat of the UTC date; 37 s from 2017 to at least 2026).
   double taiMinusUtc_s(double t_s) const;
 
@@ -42,6 +47,8 @@ struct MissionClock {
  private:
   JulianDate2 epoch_utc_;
   double tai_epoch_jd2_ = 0.0;  ///< TAI at the epoch, days since J2000
+  double epoch_utc_day_ = 0.0;   ///< whole days of epoch_utc_.jd2
+  double epoch_utc_frac_ = 0.0;  ///< epoch_utc_.jd2 - epoch_utc_day_, exact
   double dat_epoch_s_ = 0.0;    ///< TAI - UTC at the epoch
   /// [0, fast_end_s_) holds no leap-second day: there UTC = UT1 = TAI - dat_epoch exactly.
   double fast_end_s_ = 0.0;

@@ -311,7 +311,7 @@ const RuleCase kCases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(AllRules, ScenarioRule, ::testing::ValuesIn(kCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& case_info) { return std::string(case_info.param.name); });
 
 TEST(ScenarioRules, BaseScenarioIsValid) { EXPECT_TRUE(errorsOf(baseScenario().dump()).empty()); }
 

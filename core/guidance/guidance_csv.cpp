@@ -21,11 +21,12 @@ const std::vector<std::string>& guidanceCsvColumns() {
       "w_cam_ecef_x_rad_s", "w_cam_ecef_y_rad_s", "w_cam_ecef_z_rad_s",
       "pitch_deg", "roll_deg", "yaw_deg", "off_nadir_deg", "range_m",
       "imv_long_centre_mm_s", "imv_trans_centre_mm_s", "imv_long_left_mm_s",
-      "imv_trans_left_mm_s", "imv_long_right_mm_s", "imv_trans_right_mm_s", "smear_max_px"};
+      "imv_trans_left_mm_s", "imv_long_right_mm_s", "imv_trans_right_mm_s", "smear_max_px",
+      "line_rate_hz"};
   return cols;
 }
 
-CsvRow guidanceCsvRow(const GuidanceSample& s, const Camera& camera) {
+CsvRow guidanceCsvRow(const GuidanceSample& s, const Camera& /*camera*/) {
   CsvRow row;
   row.add(s.t_s).add(s.route);
   for (int i = 0; i < 3; ++i) row.add(s.ecef.r_m[i]);
@@ -40,12 +41,10 @@ CsvRow guidanceCsvRow(const GuidanceSample& s, const Camera& camera) {
   for (int i = 0; i < 3; ++i) row.add(s.w_cam_ecef_rad_s[i]);
   row.add(s.angles.pitch_rad * kRadToDeg).add(s.angles.roll_rad * kRadToDeg)
       .add(s.angles.yaw_rad * kRadToDeg).add(s.off_nadir_rad * kRadToDeg).add(s.range_m);
-  double worst = 0.0;
-  for (const ImageVelocity& v : {s.residual_centre, s.residual_left, s.residual_right}) {
+  for (const ImageVelocity& v : {s.residual_centre, s.residual_left, s.residual_right})
     row.add(v.vx_m_s * 1e3).add(v.vz_m_s * 1e3);
-    worst = std::max({worst, std::abs(v.vx_m_s), std::abs(v.vz_m_s)});
-  }
-  row.add(camera.smear_px(worst));
+  // Per-zone quality: every array and zone, line rate matched at each zone's centre.
+  row.add(s.smear_max_px).add(s.line_rate_hz);
   return row;
 }
 

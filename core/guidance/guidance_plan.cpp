@@ -7,8 +7,11 @@
 #include "core/earth/ray_ellipsoid.hpp"
 #include "core/frames/eci_ecef.hpp"
 #include "core/guidance/alignment_law.hpp"
+#include "core/guidance/optimal/optimal_path_law.hpp"
+#include "core/guidance/optimal/optimal_track_law.hpp"
 #include "core/guidance/route_following_law.hpp"
 #include "core/guidance/zero_pitch_law.hpp"
+#include "core/imaging/image_quality.hpp"
 #include "core/imaging/sight.hpp"
 #include "core/route/geodesic_route.hpp"
 #include "core/util/errors.hpp"
@@ -67,12 +70,19 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
         rg.law = std::make_shared<AlignmentLaw>(env, q0, spec.reference_array, rg.t0_s, rg.t1_s);
         break;
       }
+      case LawKind::Optimal: {
+        std::optional<double> yaw;
+        if (spec.start_yaw_deg) yaw = *spec.start_yaw_deg * kDegToRad;
+        rg.law = std::make_shared<OptimalTrackLaw>(env, pitch, roll, yaw, spec.reference_array,
+                                                   rg.t0_s, rg.t1_s);
+        break;
+      }
       default:
-        throw InputError("law 'optimal' for track routes is not implemented in this build");
+        throw InputError("law 'route_following' is for path routes, not track routes");
     }
   } else if (spec.kind == RouteKind::Orthodromic) {
-    if (spec.law != LawKind::RouteFollowing)
-      throw InputError("law 'optimal' for orthodromic routes is not implemented in this build");
+    if (spec.law != LawKind::RouteFollowing && spec.law != LawKind::Optimal)
+      throw InputError("orthodromic routes take law route_following or optimal");
     if (spec.points_deg.size() != 2)
       throw InputError("orthodromic routes through more than two points need slews between "
                        "their legs, not implemented in this build: split it into routes");
@@ -82,8 +92,13 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
                                                  a.lon_deg * kDegToRad, b.lat_deg * kDegToRad,
                                                  b.lon_deg * kDegToRad, spec.height_m);
     const double max_duration = spec.duration_s.value_or(1e9);
-    auto law = std::make_shared<RouteFollowingLaw>(env, *curve, rg.t0_s, max_duration,
-                                                   m.spacecraft.max_off_nadir_deg * kDegToRad);
+    const double off_nadir = m.spacecraft.max_off_nadir_deg * kDegToRad;
+    std::shared_ptr<RouteFollowingLaw> law;
+    if (spec.law == LawKind::Optimal)
+      law = std::make_shared<OptimalPathLaw>(env, *curve, rg.t0_s, max_duration, off_nadir,
+                                             spec.reference_array, spec.height_m);
+    else
+      law = std::make_shared<RouteFollowingLaw>(env, *curve, rg.t0_s, max_duration, off_nadir);
     rg.t1_s = law->endTime_s();
     if (spec.duration_s && *spec.duration_s > rg.t1_s - rg.t0_s + 1e-6)
       throw InputError("duration_s " + std::to_string(*spec.duration_s) +
@@ -179,6 +194,10 @@ GuidanceSample GuidancePlan::sample(const RouteGuidance& route, double t_s) cons
   out.residual_centre = residual(arr.centre);
   out.residual_left = residual(arr.left());
   out.residual_right = residual(arr.right());
+  const ImageQuality iq = imageQuality(earth, cam, pose, route.height_m);
+  out.smear_max_px = iq.smear_max_px;
+  const auto zq = zoneQuality(earth, cam, pose, route.reference_array, centreZone(arr), route.height_m);
+  out.line_rate_hz = zq ? zq->line_rate_hz : std::nan("");
   return out;
 }
 

@@ -31,6 +31,10 @@ struct GuidanceSample {
   double off_nadir_rad = 0.0;
   /// Residual IMV of the reference array (Vx - V*, Vz), m/s, at its centre, left and right edges.
   ImageVelocity residual_centre, residual_left, residual_right;
+  /// Per-zone image quality of every array (core/imaging/image_quality.hpp): the worst smear,
+  /// px (NaN if a zone's sights miss), and the line rate of the reference array's centre zone.
+  double smear_max_px = 0.0;
+  double line_rate_hz = 0.0;
 };
 
 struct RouteGuidance {

@@ -1,0 +1,15 @@
+# Runs imv-map on a 5 x 5 grid and checks the header and the number of rows.
+execute_process(COMMAND ${CLI} imv-map ${SCENARIO} --law optimal --grid-deg 20 --step-deg 10
+                        --array 1 --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "imv-map exited with ${rc}: ${err}")
+endif()
+file(STRINGS ${OUT} lines)
+list(LENGTH lines n)
+if(NOT n EQUAL 26)
+  message(FATAL_ERROR "expected a header and 25 rows, got ${n} lines")
+endif()
+list(GET lines 0 header)
+if(NOT header MATCHES "^pitch_deg,roll_deg,valid,yaw_deg,long_left_mm_s")
+  message(FATAL_ERROR "unexpected header: ${header}")
+endif()

@@ -4,6 +4,8 @@
 #include <random>
 #include <gtest/gtest.h>
 
+#include <erfa.h>
+
 #include "core/earth/constants.hpp"
 
 namespace vizir {
@@ -54,8 +56,19 @@ TEST(EarthRotation, IsOrthonormalAndProper) {
 TEST(EarthRotation, TioLocatorIsIncluded) {
   // s' ~ -47 uas/century: ~1.2e-11 rad in 2026. Dropping it would show at the 1e-11 level;
   // check we track eraC2t06a to far better than that (so s' is in).
+  // Compared with eraC2t06a on the same precise UT1 split (time_scales.hpp ut1Split) so that
+  // the comparison is not limited by the 1.6e-7 s rounding of "days since J2000 + t".
   const EarthRotation er(epoch2026());
-  EXPECT_LT(angleBetween(er.R_ecef_from_eci(1000.0), er.R_ecef_from_eci_direct(1000.0)), 2e-12);
+  const MissionClock& clock = er.clock();
+  const JulianDate2 tt = clock.tt(1000.0), ut1 = clock.ut1Split(1000.0);
+  double rc2t[3][3];
+  eraC2t06a(tt.jd1, tt.jd2, ut1.jd1, ut1.jd2, 0.0, 0.0, rc2t);
+  Eigen::Matrix3d direct;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) direct(i, j) = rc2t[i][j];
+  EXPECT_LT(angleBetween(er.R_ecef_from_eci(1000.0), direct), 2e-12);
+  // Against the contract's split itself: equal to that split's own rounding (~1e-11 rad).
+  EXPECT_LT(angleBetween(er.R_ecef_from_eci(1000.0), er.R_ecef_from_eci_direct(1000.0)), 2e-11);
 }
 
 TEST(EarthRotation, RotationRateConsistentWithNominalOmega) {

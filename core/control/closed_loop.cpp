@@ -4,9 +4,10 @@
 #include <cmath>
 #include <string>
 
+#include "core/control/sampled_stability.hpp"
 #include "core/dynamics/eigen_spec.hpp"
-#include "core/dynamics/quaternion_kinematics.hpp"
 #include "core/dynamics/rk4.hpp"
+#include "core/math/quaternion_kinematics.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
@@ -62,7 +63,7 @@ ClosedLoop::ClosedLoop(const SpacecraftSpec& spacecraft, const ControllerSpec& c
       controller_(controller_inertia(spacecraft, disturbances),
                   controller_gains(controller, controller_inertia(spacecraft, disturbances)),
                   options.gravity_gradient_estimate.value_or(disturbances.gravity_gradient)),
-      disturbances_(DisturbanceModel::from_spec(spacecraft, disturbances)),
+      disturbances_(DisturbanceModel::from_spec(spacecraft, disturbances, options.atmosphere_density_scale)),
       wheels_(make_wheels(spacecraft, options.wheel_friction_1_s)),
       torquer_{spacecraft.max_torque_N_m, spacecraft.min_torque_N_m},
       simulation_(simulation),
@@ -79,6 +80,7 @@ ClosedLoop::ClosedLoop(const SpacecraftSpec& spacecraft, const ControllerSpec& c
   if (!(spacecraft.min_torque_N_m >= 0.0))
     throw InputError("spacecraft.min_torque_N_m must be non-negative");
   if (!reference_ || !environment_) throw InputError("ClosedLoop: missing reference or environment");
+  checkSampledLoopStable(body_.inertia_kg_m2(), controller_.gains(), period_s_);
   if (options_.output_step_s) {
     const double r = *options_.output_step_s / period_s_;
     if (!(r >= 1.0 - 1e-9) || std::abs(*options_.output_step_s - std::round(r) * period_s_) > 1e-9)
@@ -140,7 +142,7 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
     WheelVector h_rate(n_wheels);
     const Eigen::Vector3d m_ctrl = applied_torque(s, &h_rate);
     d.w_body_eci_rad_s = body_.angular_acceleration(s.w_body_eci_rad_s, h_body(s), dist.total_N_m() + m_ctrl);
-    d.q_body_from_eci_wxyz = quaternion_rate_wxyz(q, s.w_body_eci_rad_s);
+    d.q_body_from_eci_wxyz = quatRateFromAngularVelocity(s.q_body_from_eci_wxyz, s.w_body_eci_rad_s);
     d.h_wheels_N_m_s = wheels_ ? h_rate : WheelVector(0);
     return d;
   };

@@ -41,8 +41,9 @@ struct ClosedLoopOptions {
   /// when the gravity-gradient disturbance is simulated (disturbances.gravity_gradient).
   std::optional<bool> gravity_gradient_estimate;
   double wheel_friction_1_s = 0.0;        ///< viscous friction of every wheel (1/s)
+  double atmosphere_density_scale = 1.0;  ///< multiplies the model density (Monte Carlo)
   std::function<void(double fraction_done)> progress;
-  std::atomic<bool>* cancel = nullptr;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct ClosedLoopSample {
@@ -82,7 +83,8 @@ struct ClosedLoopResult {
 class ClosedLoop {
  public:
   /// Throws InputError: step_s <= 0, period_s <= 0, step_s > period_s, period_s not an integer
-  /// multiple of step_s (within 1e-9), bad inertia, bad wheels, unknown controller kind.
+  /// multiple of step_s (within 1e-9), bad inertia, bad wheels, unknown controller kind, gains
+  /// unstable with the period (sampled_stability.hpp).
   ClosedLoop(const SpacecraftSpec& spacecraft, const ControllerSpec& controller,
              const DisturbancesSpec& disturbances, const SimulationSpec& simulation,
              ReferenceAttitudeFn reference, OrbitEnvironmentFn environment,

@@ -19,8 +19,8 @@ ControllerGains controller_gains(const ControllerSpec& spec, const Eigen::Matrix
       throw InputError("controller: k_a_N_m and k_w_N_m_s must be positive");
     return {*spec.k_a_N_m, *spec.k_w_N_m_s};
   }
-  const double bw = spec.bandwidth_hz.value_or(kDefaultBandwidth_hz);
-  const double zeta = spec.damping.value_or(kDefaultDamping);
+  const double bw = spec.bandwidth_hz.value_or(kDefaultControllerBandwidth_hz);
+  const double zeta = spec.damping.value_or(kDefaultControllerDamping);
   if (!(bw > 0.0)) throw InputError("controller.bandwidth_hz must be positive");
   if (!(zeta > 0.0)) throw InputError("controller.damping must be positive");
   const double j_max = principal_moments(inertia_ctrl_kg_m2).maxCoeff();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/disturbance/earth_constants.hpp"
+#include "core/earth/constants.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
@@ -62,7 +62,7 @@ double pointing_error_estimate_m(double slant_range_m, double attitude_error_rad
 }
 
 ImvErrorEstimate imv_error_estimate(double f, double dpsi, double dw, double w0, double v) {
-  const double common = f * std::abs(dpsi) * (std::abs(w0) + earth::kRotationRate_rad_s) + f * std::abs(dw);
+  const double common = f * std::abs(dpsi) * (std::abs(w0) + kEarthRate_rad_s) + f * std::abs(dw);
   return {common, common + std::abs(v) * std::abs(dpsi)};
 }
 
@@ -75,7 +75,7 @@ double max_rate_estimate_rad_s(double max_torque_N_m, const Eigen::Matrix3d& J) 
 }
 
 double curvature_limit_1_m(double f, double w_max, double rho, double v) {
-  return f * 3.0 * std::sqrt(3.0) * (w_max - 2.0 * earth::kRotationRate_rad_s) / (8.0 * rho * v);
+  return f * 3.0 * std::sqrt(3.0) * (w_max - 2.0 * kEarthRate_rad_s) / (8.0 * rho * v);
 }
 
 }  // namespace vizir

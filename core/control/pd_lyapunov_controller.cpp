@@ -1,7 +1,6 @@
 #include "core/control/pd_lyapunov_controller.hpp"
 
 #include "core/disturbance/gravity_gradient.hpp"
-#include "core/dynamics/quaternion_kinematics.hpp"
 
 namespace vizir {
 

@@ -1,6 +1,8 @@
 #include "core/disturbance/disturbance_model.hpp"
 
-#include "core/disturbance/earth_constants.hpp"
+#include <cmath>
+
+#include "core/earth/constants.hpp"
 #include "core/disturbance/exponential_atmosphere.hpp"
 #include "core/disturbance/gravity_gradient.hpp"
 #include "core/disturbance/magnetic_dipole.hpp"
@@ -11,17 +13,22 @@ namespace vizir {
 
 DisturbanceModel::DisturbanceModel(const Eigen::Matrix3d& inertia_truth_kg_m2,
                                    const DisturbanceSwitches& on, const AerodynamicConfig& aero,
-                                   const Eigen::Vector3d& residual_dipole_body_A_m2)
+                                   const Eigen::Vector3d& residual_dipole_body_A_m2,
+                                   double density_scale)
     : inertia_kg_m2_(inertia_truth_kg_m2),
       on_(on),
       aero_(aero),
-      dipole_body_A_m2_(residual_dipole_body_A_m2) {
+      dipole_body_A_m2_(residual_dipole_body_A_m2),
+      density_scale_(density_scale) {
   if (!(aero.area_m2 >= 0.0) || !(aero.cd >= 0.0))
     throw InputError("spacecraft.drag: area_m2 and cd must be non-negative");
+  if (!(density_scale > 0.0) || !std::isfinite(density_scale))
+    throw InputError("atmosphere density scale must be positive");
 }
 
 DisturbanceModel DisturbanceModel::from_spec(const SpacecraftSpec& spacecraft,
-                                             const DisturbancesSpec& disturbances) {
+                                             const DisturbancesSpec& disturbances,
+                                             double density_scale) {
   AerodynamicConfig aero = default_aerodynamic_config();
   if (spacecraft.drag) {
     aero.area_m2 = spacecraft.drag->area_m2;
@@ -31,7 +38,7 @@ DisturbanceModel DisturbanceModel::from_spec(const SpacecraftSpec& spacecraft,
   DisturbanceSwitches on{disturbances.gravity_gradient, disturbances.aerodynamic,
                          disturbances.magnetic};
   return DisturbanceModel(to_eigen(spacecraft.inertia_kg_m2), on, aero,
-                          to_eigen(spacecraft.residual_dipole_A_m2));
+                          to_eigen(spacecraft.residual_dipole_A_m2), density_scale);
 }
 
 DisturbanceEnvironment DisturbanceModel::prepare(const OrbitEnvironment& env) const {
@@ -40,10 +47,10 @@ DisturbanceEnvironment DisturbanceModel::prepare(const OrbitEnvironment& env) co
   if (on_.aerodynamic) {
     // Omega_E along ECEF Z, expressed in ECI: R_ecef_from_eci^T z.
     const Eigen::Vector3d omega_e_eci =
-        earth::kRotationRate_rad_s * env.R_ecef_from_eci.row(2).transpose();
+        kEarthRate_rad_s * env.R_ecef_from_eci.row(2).transpose();
     d.v_rel_eci_m_s = env.v_eci_m_s - omega_e_eci.cross(env.r_eci_m);
     const Eigen::Vector3d r_ecef = env.R_ecef_from_eci * env.r_eci_m;
-    d.density_kg_m3 =
+    d.density_kg_m3 = density_scale_ *
         exponential_atmosphere_density_kg_m3(approximate_altitude_m(r_ecef.norm(), r_ecef.z()));
   }
   if (on_.magnetic) {

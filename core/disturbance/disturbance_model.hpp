@@ -38,13 +38,15 @@ struct DisturbanceEnvironment {
 
 class DisturbanceModel {
  public:
+  /// density_scale multiplies the exponential atmosphere's density (> 0).
   DisturbanceModel(const Eigen::Matrix3d& inertia_truth_kg_m2, const DisturbanceSwitches& on,
-                   const AerodynamicConfig& aero, const Eigen::Vector3d& residual_dipole_body_A_m2);
+                   const AerodynamicConfig& aero, const Eigen::Vector3d& residual_dipole_body_A_m2,
+                   double density_scale = 1.0);
 
   /// From the scenario: truth inertia = spacecraft.inertia_kg_m2; drag from spacecraft.drag
   /// or default_aerodynamic_config() when absent.
   static DisturbanceModel from_spec(const SpacecraftSpec& spacecraft,
-                                    const DisturbancesSpec& disturbances);
+                                    const DisturbancesSpec& disturbances, double density_scale = 1.0);
 
   DisturbanceEnvironment prepare(const OrbitEnvironment& env) const;
   DisturbanceTorques evaluate(const Eigen::Matrix3d& R_body_from_eci,
@@ -58,6 +60,7 @@ class DisturbanceModel {
   DisturbanceSwitches on_;
   AerodynamicConfig aero_;
   Eigen::Vector3d dipole_body_A_m2_;
+  double density_scale_;
 };
 
 }  // namespace vizir

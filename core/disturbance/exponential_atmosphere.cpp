@@ -3,7 +3,7 @@
 #include <cmath>
 #include <iterator>
 
-#include "core/disturbance/earth_constants.hpp"
+#include "core/earth/ellipsoid.hpp"
 
 namespace vizir {
 namespace {
@@ -40,8 +40,9 @@ double exponential_atmosphere_density_kg_m3(double altitude_m) {
 }
 
 double approximate_altitude_m(double r_norm_m, double z_m) {
+  static const Ellipsoid wgs84 = Ellipsoid::wgs84();
   const double s = z_m / r_norm_m;
-  return r_norm_m - earth::kEquatorialRadius_m * (1.0 - earth::kFlattening * s * s);
+  return r_norm_m - wgs84.a_m() * (1.0 - wgs84.f() * s * s);
 }
 
 }  // namespace vizir

@@ -10,6 +10,12 @@
 
 namespace vizir {
 
+constexpr double kIgrfReferenceRadius_m = 6371200.0;  ///< IGRF "a"
+// IGRF-13 main-field coefficients at epoch 2020.0, degree 1 (the tilted dipole), tesla.
+constexpr double kIgrf2020_g10_T = -29404.8e-9;
+constexpr double kIgrf2020_g11_T = -1450.9e-9;
+constexpr double kIgrf2020_h11_T = 4652.5e-9;
+
 /// Dipole field (tesla) at an ECEF position (m), ECEF axes.
 Eigen::Vector3d dipole_field_ecef_T(const Eigen::Vector3d& r_ecef_m);
 

@@ -7,6 +7,7 @@
 #include "core/earth/ray_ellipsoid.hpp"
 #include "core/frames/eci_ecef.hpp"
 #include "core/guidance/alignment_law.hpp"
+#include "core/guidance/inertial_attitude.hpp"
 #include "core/guidance/route_following_law.hpp"
 #include "core/guidance/zero_pitch_law.hpp"
 #include "core/imaging/sight.hpp"
@@ -135,6 +136,14 @@ std::shared_ptr<const GuidancePlan> GuidancePlan::compute(const Mission& mission
   return plan;
 }
 
+std::shared_ptr<const GuidancePlan> GuidancePlan::fromRoutes(std::unique_ptr<GuidanceEnvironment> env,
+                                                             std::vector<RouteGuidance> routes) {
+  auto plan = std::shared_ptr<GuidancePlan>(new GuidancePlan());
+  plan->env_ = std::move(env);
+  plan->routes_ = std::move(routes);
+  return plan;
+}
+
 GuidanceSample GuidancePlan::sample(const RouteGuidance& route, double t_s) const {
   const double t = std::clamp(t_s, route.t0_s, route.t1_s);
   GuidanceSample out;
@@ -147,10 +156,10 @@ GuidanceSample GuidancePlan::sample(const RouteGuidance& route, double t_s) cons
   out.q_cam_from_ecef = a.q;
   out.w_cam_ecef_rad_s = a.w_rad_s;
   const Eigen::Matrix3d R_cam_from_ecef = a.q.toRotationMatrix();
-  const Eigen::Vector3d earth_rate_cam = R_cam_from_ecef * earthAngularVelocityEcef_rad_s();
-  out.w_cam_eci_rad_s = a.w_rad_s + earth_rate_cam;
-  out.eps_cam_eci_rad_s2 = a.eps_rad_s2 - a.w_rad_s.cross(earth_rate_cam);
-  out.q_cam_from_eci = (a.q * Eigen::Quaterniond(sc.R_ecef_from_eci)).normalized();
+  const InertialAttitude inertial = inertialAttitude(a, sc.R_ecef_from_eci);
+  out.w_cam_eci_rad_s = inertial.w_cam_eci_rad_s;
+  out.eps_cam_eci_rad_s2 = inertial.eps_cam_eci_rad_s2;
+  out.q_cam_from_eci = inertial.q_cam_from_eci;
   out.angles = programAnglesFrom(sc.R_orbital_from_eci * sc.R_ecef_from_eci.transpose() *
                                  R_cam_from_ecef.transpose());
   const Ellipsoid& earth = env_->ellipsoid();

@@ -56,6 +56,11 @@ class GuidancePlan {
                                                      const GuidanceOptions& options = {},
                                                      const Progress& progress = {});
 
+  /// A plan from routes built by the caller on `env` (tests, curves not in the scenario format):
+  /// the plan takes ownership of env, which the routes' laws may reference.
+  static std::shared_ptr<const GuidancePlan> fromRoutes(std::unique_ptr<GuidanceEnvironment> env,
+                                                        std::vector<RouteGuidance> routes);
+
   const std::vector<RouteGuidance>& routes() const { return routes_; }
   const GuidanceEnvironment& environment() const { return *env_; }
   /// The published state on route k at time t (clamped to the route's span).

@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/control/closed_loop.hpp"
-#include "core/disturbance/earth_constants.hpp"
+#include "core/earth/constants.hpp"
 
 namespace vizir::test {
 
@@ -64,14 +64,14 @@ inline ReferenceAttitudeFn coning_reference(double w1, const Eigen::Vector3d& n1
 /// Circular orbit of radius r, inclination i, in ECI; ECEF turns about Z at Omega_E.
 inline OrbitEnvironmentFn circular_orbit(double r_m = 6978137.0, double incl_rad = 97.8 * M_PI / 180) {
   return [=](double t) {
-    const double n = std::sqrt(earth::kMu_m3_s2 / (r_m * r_m * r_m));
+    const double n = std::sqrt(kEarthMu_m3_s2 / (r_m * r_m * r_m));
     const double u = n * t;
     OrbitEnvironment e;
     const Eigen::Vector3d p(std::cos(u), std::sin(u) * std::cos(incl_rad), std::sin(u) * std::sin(incl_rad));
     const Eigen::Vector3d v(-std::sin(u), std::cos(u) * std::cos(incl_rad), std::cos(u) * std::sin(incl_rad));
     e.r_eci_m = r_m * p;
     e.v_eci_m_s = r_m * n * v;
-    e.R_ecef_from_eci = Eigen::AngleAxisd(-earth::kRotationRate_rad_s * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    e.R_ecef_from_eci = Eigen::AngleAxisd(-kEarthRate_rad_s * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return e;
   };
 }

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "core/control/error_bounds.hpp"
-#include "core/disturbance/earth_constants.hpp"
+#include "core/earth/constants.hpp"
 #include "tests/core/control/closed_loop_support.hpp"
 
 namespace vizir {
@@ -90,6 +90,8 @@ TEST(ErrorBounds, ClosedLoopWithDisturbancesStaysInside) {
   sc.residual_dipole_A_m2 = {0.3, -0.2, 0.4};
   sc.drag = DragSpec{0.3, 2.2, {0.05, 0.08, -0.1}};
   ControllerSpec ctrl;
+  ctrl.bandwidth_hz = 0.1;
+  ctrl.damping = 0.70710678118654752;  // underdamped on every axis (the default 0.9 is not)
   DisturbancesSpec dist;
   dist.magnetic = true;
   SimulationSpec sim;
@@ -125,7 +127,7 @@ TEST(ErrorBounds, ClosedLoopWithDisturbancesStaysInside) {
 TEST(ErrorBounds, PointingImvAndCurvatureEstimates) {
   EXPECT_NEAR(pointing_error_estimate_m(622e3, 1e-5), 6.22, 1e-12);
   const ImvErrorEstimate e = imv_error_estimate(6.0, 1e-5, 1e-6, 0.01, 0.05);
-  const double common = 6.0 * 1e-5 * (0.01 + earth::kRotationRate_rad_s) + 6.0 * 1e-6;
+  const double common = 6.0 * 1e-5 * (0.01 + kEarthRate_rad_s) + 6.0 * 1e-6;
   EXPECT_NEAR(e.longitudinal_m_s, common, 1e-18);
   EXPECT_NEAR(e.transverse_m_s, common + 0.05 * 1e-5, 1e-18);
   // Seed 000 §4: J diagonal 0.7 .. 0.5, M0 = 1e-3 N m: w_max = sqrt(1e-3 / 0.2) = 0.0707 rad/s;
@@ -134,7 +136,7 @@ TEST(ErrorBounds, PointingImvAndCurvatureEstimates) {
   const double wmax = max_rate_estimate_rad_s(1e-3, test::seed_inertia());
   EXPECT_NEAR(wmax, std::sqrt(1e-3 / 0.2), 1e-12);
   const double k = curvature_limit_1_m(6.0, wmax, 7000e3 - 6378.137e3, 0.05);
-  EXPECT_NEAR(k, 6.0 * 3 * std::sqrt(3.0) * (wmax - 2 * earth::kRotationRate_rad_s) / (8 * 621.863e3 * 0.05), 1e-15);
+  EXPECT_NEAR(k, 6.0 * 3 * std::sqrt(3.0) * (wmax - 2 * kEarthRate_rad_s) / (8 * 621.863e3 * 0.05), 1e-15);
   EXPECT_GT(k, 1e-6);
   EXPECT_LT(k, 1e-5);
 }

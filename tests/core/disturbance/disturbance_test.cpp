@@ -6,10 +6,10 @@
 
 #include "core/disturbance/aerodynamic.hpp"
 #include "core/disturbance/disturbance_model.hpp"
-#include "core/disturbance/earth_constants.hpp"
 #include "core/disturbance/exponential_atmosphere.hpp"
 #include "core/disturbance/gravity_gradient.hpp"
 #include "core/disturbance/magnetic_dipole.hpp"
+#include "core/earth/constants.hpp"
 
 namespace vizir {
 namespace {
@@ -38,7 +38,7 @@ TEST(GravityGradient, MatchesHandComputation) {
   const Eigen::Vector3d m = gravity_gradient_torque_N_m(j, r * Eigen::Vector3d(1, 1, 0).normalized());
   EXPECT_NEAR(m.x(), 0.0, 1e-20);
   EXPECT_NEAR(m.y(), 0.0, 1e-20);
-  EXPECT_NEAR(m.z(), 1.5 * earth::kMu_m3_s2 / (r * r * r), 1e-18);
+  EXPECT_NEAR(m.z(), 1.5 * kEarthMu_m3_s2 / (r * r * r), 1e-18);
   EXPECT_NEAR(m.z(), 1.7433e-6, 1e-9);
 }
 
@@ -83,13 +83,13 @@ TEST(ExponentialAtmosphere, TableValuesAndContinuity) {
 
 TEST(MagneticDipole, PoleAndEquatorMagnitudes) {
   const double r = 7e6;
-  const double ar3 = std::pow(earth::kIgrfReferenceRadius_m / r, 3);
-  const double g = std::sqrt(earth::kIgrf2020_g10_T * earth::kIgrf2020_g10_T +
-                             earth::kIgrf2020_g11_T * earth::kIgrf2020_g11_T +
-                             earth::kIgrf2020_h11_T * earth::kIgrf2020_h11_T);
+  const double ar3 = std::pow(kIgrfReferenceRadius_m / r, 3);
+  const double g = std::sqrt(kIgrf2020_g10_T * kIgrf2020_g10_T +
+                             kIgrf2020_g11_T * kIgrf2020_g11_T +
+                             kIgrf2020_h11_T * kIgrf2020_h11_T);
   // Along the dipole axis |B| = 2 g (a/r)^3, on its equator g (a/r)^3.
   const Eigen::Vector3d axis =
-      Eigen::Vector3d(earth::kIgrf2020_g11_T, earth::kIgrf2020_h11_T, earth::kIgrf2020_g10_T).normalized();
+      Eigen::Vector3d(kIgrf2020_g11_T, kIgrf2020_h11_T, kIgrf2020_g10_T).normalized();
   EXPECT_NEAR(dipole_field_ecef_T(r * axis).norm(), 2.0 * g * ar3, 1e-15);
   EXPECT_NEAR(dipole_field_ecef_T(r * axis.unitOrthogonal()).norm(), g * ar3, 1e-15);
   // Geographic north pole: field points down (into the Earth), ~ 5e-5 T at 7000 km
@@ -113,7 +113,7 @@ TEST(DisturbanceModel, SwitchesAndRelativeVelocity) {
   env.r_eci_m = Eigen::Vector3d(6978137.0, 0, 0);
   env.v_eci_m_s = Eigen::Vector3d(0, 7557.0, 0);
   const DisturbanceEnvironment de = m.prepare(env);
-  EXPECT_NEAR(de.v_rel_eci_m_s.y(), 7557.0 - earth::kRotationRate_rad_s * 6978137.0, 1e-9);
+  EXPECT_NEAR(de.v_rel_eci_m_s.y(), 7557.0 - kEarthRate_rad_s * 6978137.0, 1e-9);
   EXPECT_NEAR(de.density_kg_m3, exponential_atmosphere_density_kg_m3(600e3), 1e-18);
   const DisturbanceTorques t = m.evaluate(Eigen::Matrix3d::Identity(), de);
   EXPECT_GT(t.gravity_gradient_N_m.norm(), 0.0);

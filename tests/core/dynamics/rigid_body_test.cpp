@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/dynamics/attitude_state.hpp"
-#include "core/dynamics/quaternion_kinematics.hpp"
+#include "core/math/quaternion_kinematics.hpp"
 #include "core/dynamics/rigid_body.hpp"
 #include "core/dynamics/rk4.hpp"
 
@@ -22,7 +22,7 @@ TEST(QuaternionKinematics, MatchesDirectionCosineKinematicsOfSeed000Eq6) {
   const Eigen::Quaterniond q = Eigen::Quaterniond(0.3, -0.5, 0.6, 0.2).normalized();
   const Eigen::Vector3d w(0.02, -0.03, 0.05);
   const double dt = 1e-6;
-  const Eigen::Vector4d qd = quaternion_rate_wxyz(q, w);
+  const Eigen::Vector4d qd = quatRateFromAngularVelocity(toWxyz(q), w);
   auto shifted = [&](double s) {
     Eigen::Quaterniond p(q.w() + s * qd(0), q.x() + s * qd(1), q.y() + s * qd(2), q.z() + s * qd(3));
     return p.normalized().toRotationMatrix();
@@ -41,7 +41,7 @@ struct TorqueFree {
   Eigen::Vector3d h_wheels;
   AttitudeRate operator()(double, const AttitudeState& s) const {
     AttitudeRate d;
-    d.q_body_from_eci_wxyz = quaternion_rate_wxyz(s.quaternion(), s.w_body_eci_rad_s);
+    d.q_body_from_eci_wxyz = quatRateFromAngularVelocity(s.q_body_from_eci_wxyz, s.w_body_eci_rad_s);
     d.w_body_eci_rad_s = body.angular_acceleration(s.w_body_eci_rad_s, h_wheels, Eigen::Vector3d::Zero());
     d.h_wheels_N_m_s = WheelVector(0);
     return d;

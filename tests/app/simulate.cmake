@@ -1,0 +1,39 @@
+# vizir-cli simulate and mc-merge: a run of the demo mission writes sim.csv and summary.json;
+# bad input exits with status 2 exactly and a clear message; Monte Carlo shards merge into the
+# whole study's figures (mc_merge_check.cmake). vizir_cli_expect() comes from check.cmake.
+set(VIZIR_DEMO ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
+set(VIZIR_SIM_DATA ${VIZIR_TEST_DATA}/simulate)
+set(VIZIR_SIM_WORK ${CMAKE_CURRENT_BINARY_DIR}/simulate_work)
+file(MAKE_DIRECTORY ${VIZIR_SIM_WORK})
+
+add_test(NAME cli_simulate_demo
+         COMMAND ${VIZIR_CLI} simulate ${VIZIR_DEMO} --route 1 --step 0.5
+                 --out ${VIZIR_SIM_WORK}/sim.csv --summary ${VIZIR_SIM_WORK}/summary.json)
+set_tests_properties(cli_simulate_demo PROPERTIES LABELS cli)
+add_test(NAME cli_simulate_summary_keys
+         COMMAND ${CMAKE_COMMAND} -DFILE=${VIZIR_SIM_WORK}/summary.json -P ${CMAKE_CURRENT_LIST_DIR}/summary_keys.cmake)
+set_tests_properties(cli_simulate_summary_keys PROPERTIES LABELS cli DEPENDS cli_simulate_demo)
+add_test(NAME cli_simulate_help COMMAND ${VIZIR_CLI} simulate --help)
+set_tests_properties(cli_simulate_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: vizir-cli simulate SCENARIO" LABELS cli)
+
+vizir_cli_expect(cli_simulate_unstable_gains 2 "unstable with controller.period_s = 0.1 s" simulate
+                 ${VIZIR_SIM_DATA}/unstable_gains.json --out ${VIZIR_SIM_WORK}/never.csv)
+vizir_cli_expect(cli_simulate_weak_actuator 2 "route 0 .*: at t = [0-9.]+ s the guidance needs .* N m .*can never follow this route"
+                 simulate ${VIZIR_SIM_DATA}/weak_actuator.json --out ${VIZIR_SIM_WORK}/never.csv)
+vizir_cli_expect(cli_simulate_step_above_period 2 "/simulation/step_s: step 0.2 s is longer than the control period"
+                 simulate ${VIZIR_SIM_DATA}/step_above_period.json --out ${VIZIR_SIM_WORK}/never.csv)
+vizir_cli_expect(cli_simulate_output_step 2 "option --step: output step must be a positive multiple of controller.period_s"
+                 simulate ${VIZIR_DEMO} --route 1 --step 0.15 --out ${VIZIR_SIM_WORK}/never.csv)
+vizir_cli_expect(cli_simulate_bad_shard 2 "option --shard: '3/2' is not i/n" simulate ${VIZIR_DEMO}
+                 --monte-carlo 4 --shard 3/2 --out ${VIZIR_SIM_WORK}/never.csv)
+vizir_cli_expect(cli_mc_merge_foreign_file 2 "demo.json: line 1: not a Monte Carlo runs file" mc-merge
+                 ${VIZIR_DEMO} --out ${VIZIR_SIM_WORK}/never.csv)
+add_test(NAME cli_simulate_nothing_written
+         COMMAND ${CMAKE_COMMAND} -E cat ${VIZIR_SIM_WORK}/never.csv)
+set_tests_properties(cli_simulate_nothing_written PROPERTIES LABELS cli WILL_FAIL TRUE
+                     DEPENDS "cli_simulate_unstable_gains;cli_simulate_weak_actuator;cli_simulate_output_step")
+
+add_test(NAME cli_mc_merge_equals_whole_study
+         COMMAND ${CMAKE_COMMAND} -DCLI=${VIZIR_CLI} -DSCENARIO=${VIZIR_DEMO} -DWORK=${VIZIR_SIM_WORK}/mc
+                 -P ${CMAKE_CURRENT_LIST_DIR}/mc_merge_check.cmake)
+set_tests_properties(cli_mc_merge_equals_whole_study PROPERTIES LABELS cli)

@@ -13,6 +13,8 @@ void writeFileAtomic(const std::string& path, const std::string& content);
 
 /// A stream to `path` that appears under that name only on commit(); destroyed without commit()
 /// (an exception, a cancel) it removes its temporary file and leaves any old target untouched.
+/// An existing target that is not a regular file (/dev/null, /dev/stdout, a FIFO) is written
+/// directly: renaming over it would replace the device by a plain file.
 class AtomicOutputFile {
  public:
   explicit AtomicOutputFile(std::string path);
@@ -26,6 +28,7 @@ class AtomicOutputFile {
 
  private:
   std::string path_;
+  bool direct_ = false;
   std::string tmp_path_;
   std::ofstream out_;
   bool committed_ = false;

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -26,6 +28,23 @@ fs::path scratchDir() {
 }
 
 }  // namespace
+
+TEST(AtomicFile, WritesIntoASpecialFileInsteadOfReplacingIt) {
+  // /dev/null or a FIFO as the target: renaming a temporary over it would turn the device into
+  // a plain file. A FIFO with a reader stands in for /dev/null here.
+  const fs::path fifo = scratchDir() / "pipe";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = slurp(fifo); });
+  writeFileAtomic(fifo.string(), "through the pipe\n");
+  reader.join();
+  EXPECT_EQ(received, "through the pipe\n");
+  struct stat st {};
+  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  fs::remove(fifo);
+}
 
 TEST(AtomicFile, WritesWholeContent) {
   const fs::path p = scratchDir() / "a.txt";

@@ -1,0 +1,171 @@
+#include "ui/render/scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/earth/constants.hpp"
+#include "core/earth/sun.hpp"
+#include "core/imaging/sight.hpp"
+#include "core/mission/mission_names.hpp"
+#include "core/time/utc_time.hpp"
+
+namespace vizir::render {
+namespace {
+
+Eigen::Vector3d lifted(const Eigen::Vector3d& p, double lift_m) {
+  return p + p.normalized() * lift_m;
+}
+
+// Camera looking at the nadir, +X (the image motion direction) along the velocity.
+Eigen::Quaterniond nadirCamFromEci(const StateEci& s) {
+  const Eigen::Vector3d z = -s.r_m.normalized();
+  const Eigen::Vector3d x = (s.v_m_s - s.v_m_s.dot(z) * z).normalized();
+  Eigen::Matrix3d R_cam_from_eci;
+  R_cam_from_eci.row(0) = x;
+  R_cam_from_eci.row(1) = z.cross(x);
+  R_cam_from_eci.row(2) = z;
+  return Eigen::Quaterniond(R_cam_from_eci).normalized();
+}
+
+thread_local char buf[256];
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+Rgb smearColour(double smear_px, double scale) {
+  const float u = static_cast<float>(std::clamp(std::abs(smear_px) / scale, 0.0, 1.0));
+  return u < 0.5f ? Rgb{2 * u, 0.85f, 0.1f} : Rgb{1.0f, 0.85f * (2 - 2 * u), 0.1f};
+}
+
+SceneBuilder::SceneBuilder(const Mission& mission, std::shared_ptr<const GuidancePlan> plan,
+                           double t0_s, double t1_s, SceneOptions options)
+    : mission_(mission), plan_(std::move(plan)), options_(options) {
+  const StateEci s0 = plan_->environment().at(std::max(t0_s, 0.0)).eci;
+  const double a = 1.0 / (2.0 / s0.r_m.norm() - s0.v_m_s.squaredNorm() / kEarthMu_m3_s2);
+  period_s_ = 2.0 * kPi * std::sqrt(a * a * a / kEarthMu_m3_s2);
+  const double lo = std::max(0.0, t0_s - period_s_ / 2 - 1.0), hi = t1_s + period_s_ / 2 + 1.0;
+  env_ = std::make_unique<GuidanceEnvironment>(mission, lo, hi);
+  const Rgb route_colour{0.2f, 0.8f, 1.0f};
+  for (const RouteGuidance& r : plan_->routes()) {
+    GroundPolyline line;
+    line.colour = route_colour;
+    const int n = std::max(2, static_cast<int>((r.t1_s - r.t0_s) / 1.0));
+    for (int i = 0; i <= n; ++i) {
+      const GuidanceSample g = plan_->sample(r, r.t0_s + (r.t1_s - r.t0_s) * i / n);
+      if (g.range_m > 0)
+        line.points_ecef_m.push_back(
+            lifted(env_->ellipsoid().toEcef_m(g.target), options_.line_lift_m));
+    }
+    routes_.push_back(std::move(line));
+  }
+}
+
+const RouteGuidance* SceneBuilder::activeRoute(double t_s) const {
+  for (const RouteGuidance& r : plan_->routes())
+    if (t_s >= r.t0_s && t_s <= r.t1_s) return &r;
+  return nullptr;
+}
+
+void SceneBuilder::addFootprints(SceneState& s, const GuidanceSample& g,
+                                 const RouteGuidance& r) const {
+  const Camera& cam = env_->camera();
+  const CameraPose pose{g.ecef.r_m, g.ecef.v_m_s, g.q_cam_from_ecef.toRotationMatrix(),
+                        g.w_cam_ecef_rad_s};
+  const double hx = 0.5 * cam.tdi_stages * cam.pixel_m;  // the TDI working area's half height
+  const int n = std::max(2, options_.footprint_edge_samples);
+  for (size_t k = 0; k < cam.arrays.size(); ++k) {
+    const DetectorArray& a = cam.arrays[k];
+    GroundPolyline poly;
+    poly.closed = true;
+    poly.colour = static_cast<int>(k) == r.reference_array ? Rgb{1.0f, 1.0f, 0.2f}
+                                                           : Rgb{1.0f, 0.5f, 1.0f};
+    auto add = [&](double x, double z) {
+      const auto sight = sightAt(env_->ellipsoid(), pose, {x, z}, cam.focal_length_m, r.height_m);
+      if (sight) poly.points_ecef_m.push_back(lifted(sight->point_ecef_m, options_.line_lift_m));
+    };
+    for (int i = 0; i <= n; ++i) add(a.centre.x_m - hx, a.left().z_m + 2 * a.half_length_m * i / n);
+    for (int i = n; i >= 0; --i) add(a.centre.x_m + hx, a.left().z_m + 2 * a.half_length_m * i / n);
+    if (poly.points_ecef_m.size() >= 3) s.footprints.push_back(std::move(poly));
+  }
+}
+
+void SceneBuilder::addSwath(SceneState& s, const RouteGuidance& r, double t_s) const {
+  const Camera& cam = env_->camera();
+  const DetectorArray& a = cam.arrays.at(r.reference_array);
+  const int n = static_cast<int>((t_s - r.t0_s) / options_.swath_step_s);
+  for (int i = 0; i <= n + 1; ++i) {
+    const double t = i <= n ? r.t0_s + i * options_.swath_step_s : t_s;
+    const GuidanceSample g = plan_->sample(r, t);
+    const CameraPose pose{g.ecef.r_m, g.ecef.v_m_s, g.q_cam_from_ecef.toRotationMatrix(),
+                          g.w_cam_ecef_rad_s};
+    const auto l = sightAt(env_->ellipsoid(), pose, a.left(), cam.focal_length_m, r.height_m);
+    const auto rr = sightAt(env_->ellipsoid(), pose, a.right(), cam.focal_length_m, r.height_m);
+    if (!l || !rr) continue;
+    double worst = 0.0;
+    for (const ImageVelocity& v : {g.residual_centre, g.residual_left, g.residual_right})
+      if (std::isfinite(v.vx_m_s)) worst = std::max(worst, std::hypot(v.vx_m_s, v.vz_m_s));
+    s.swath.left_ecef_m.push_back(lifted(l->point_ecef_m, options_.line_lift_m * 0.5));
+    s.swath.right_ecef_m.push_back(lifted(rr->point_ecef_m, options_.line_lift_m * 0.5));
+    s.swath.smear_px.push_back(cam.smear_px(worst));
+  }
+}
+
+SceneState SceneBuilder::at(double t_s) const {
+  SceneState s;
+  s.t_s = t_s;
+  const SpacecraftSample sc = env_->at(t_s);
+  s.sun_eci = sunDirectionEci(env_->clock().tt(t_s)).normalized();
+  s.R_eci_from_ecef = sc.R_ecef_from_eci.transpose();
+  s.earth_a_m = env_->ellipsoid().a_m();
+  s.earth_b_m = env_->ellipsoid().b_m();
+  s.sat_r_eci_m = sc.eci.r_m;
+  s.sat_v_eci_m_s = sc.eci.v_m_s;
+  s.routes = routes_;
+
+  const int n = std::max(8, options_.orbit_samples);
+  s.ground_track.colour = {1.0f, 0.55f, 0.1f};
+  for (int i = 0; i <= n; ++i) {
+    const SpacecraftSample o = env_->at(t_s + period_s_ * (double(i) / n - 0.5));
+    s.orbit_eci_m.push_back(o.eci.r_m);
+    const Geodetic sub = env_->ellipsoid().toGeodetic(o.ecef.r_m);
+    s.ground_track.points_ecef_m.push_back(lifted(
+        env_->ellipsoid().toEcef_m({sub.lat_rad, sub.lon_rad, 0.0}), options_.line_lift_m));
+  }
+
+  std::string utc = formatUtcIso8601(env_->clock().utc(t_s));
+  s.overlay.push_back(utc + fmt("   t = %.1f s", t_s));
+  const RouteGuidance* r = activeRoute(t_s);
+  if (r) {
+    const GuidanceSample g = plan_->sample(*r, t_s);
+    s.guided = true;
+    s.q_cam_from_eci = g.q_cam_from_eci;
+    addFootprints(s, g, *r);
+    addSwath(s, *r, t_s);
+    const LawKind law = mission_.routes.at(r->route_index).law;
+    s.overlay.push_back("route " + std::to_string(r->route_index) + " '" + r->name + "', law " +
+                        toString(law));
+    const Camera& cam = env_->camera();
+    s.overlay.push_back(fmt("off-nadir %.2f deg   roll %.2f  pitch %.2f deg",
+                            g.off_nadir_rad * kRadToDeg, g.angles.roll_rad * kRadToDeg,
+                            g.angles.pitch_rad * kRadToDeg));
+    s.overlay.push_back(fmt("residual IMV centre %.3g / %.3g mm/s, smear %.3f px",
+                            g.residual_centre.vx_m_s * 1e3, g.residual_centre.vz_m_s * 1e3,
+                            cam.smear_px(std::hypot(g.residual_centre.vx_m_s,
+                                                    g.residual_centre.vz_m_s))));
+  } else {
+    s.q_cam_from_eci = nadirCamFromEci(sc.eci);
+    s.overlay.push_back("between routes: nadir attitude");
+  }
+  const Eigen::Vector3d bore_ecef = sc.R_ecef_from_eci * s.boresightEci();
+  const RayIntersection hit = intersectRay(env_->ellipsoid(), sc.ecef.r_m, bore_ecef, 0.0);
+  if (hit.hit == RayHit::Hit) {
+    s.boresight_hits = true;
+    s.boresight_ground_ecef_m = hit.point_ecef_m;
+  }
+  return s;
+}
+
+}  // namespace vizir::render

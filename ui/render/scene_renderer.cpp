@@ -1,0 +1,154 @@
+#include "ui/render/scene_renderer.hpp"
+
+#include <QEventLoop>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <Qt3DCore/QAspectEngine>
+#include <Qt3DCore/QEntity>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QCameraSelector>
+#include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QRenderAspect>
+#include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSettings>
+#include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QRenderTarget>
+#include <Qt3DRender/QRenderTargetOutput>
+#include <Qt3DRender/QRenderTargetSelector>
+#include <Qt3DRender/QTexture>
+#include <Qt3DRender/QViewport>
+
+#include "ui/render/scene3d.hpp"
+
+namespace vizir::render {
+
+using namespace Qt3DRender;
+
+void prepareRenderEnvironment() {
+  qputenv("QT3D_RENDERER", "opengl");
+  QSurfaceFormat f;
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setProfile(QSurfaceFormat::CoreProfile);
+  f.setVersion(3, 3);
+  f.setDepthBufferSize(24);
+  f.setStencilBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(f);
+}
+
+struct SceneRenderer::Impl {
+  QOffscreenSurface surface;
+  Qt3DCore::QAspectEngine engine;
+  Qt3DCore::QEntity* root = nullptr;
+  QCamera* camera = nullptr;
+  QRenderCapture* capture = nullptr;
+  QTexture2D *colour = nullptr, *depth = nullptr;
+  std::unique_ptr<Scene3D> scene;
+  bool busy = false, warmed = false;
+  std::function<void()> pending;  // the latest async request waiting for the current one
+};
+
+SceneRenderer::SceneRenderer(QSize size, QObject* parent)
+    : QObject(parent), d_(std::make_unique<Impl>()), size_(size) {
+  d_->surface.setFormat(QSurfaceFormat::defaultFormat());
+  d_->surface.create();
+  d_->engine.registerAspect(new QRenderAspect());
+  d_->root = new Qt3DCore::QEntity;
+
+  auto* settings = new QRenderSettings(d_->root);
+  settings->setRenderPolicy(QRenderSettings::OnDemand);
+  auto* surface_selector = new QRenderSurfaceSelector(settings);
+  surface_selector->setSurface(&d_->surface);
+  auto* target_selector = new QRenderTargetSelector(surface_selector);
+  auto* target = new QRenderTarget(target_selector);
+  auto attach = [&](QRenderTargetOutput::AttachmentPoint point, QAbstractTexture::TextureFormat fmt) {
+    auto* tex = new QTexture2D(target);
+    tex->setFormat(fmt);
+    tex->setSize(size.width(), size.height());
+    tex->setGenerateMipMaps(false);
+    auto* out = new QRenderTargetOutput(target);
+    out->setAttachmentPoint(point);
+    out->setTexture(tex);
+    target->addOutput(out);
+    return tex;
+  };
+  d_->colour = attach(QRenderTargetOutput::Color0, QAbstractTexture::RGBA8_UNorm);
+  d_->depth = attach(QRenderTargetOutput::Depth, QAbstractTexture::D24);
+  target_selector->setTarget(target);
+  auto* viewport = new QViewport(target_selector);
+  viewport->setNormalizedRect(QRectF(0, 0, 1, 1));
+  auto* clear = new QClearBuffers(viewport);
+  clear->setBuffers(QClearBuffers::ColorDepthBuffer);
+  clear->setClearColor(QColor(2, 2, 8));
+  auto* camera_selector = new QCameraSelector(clear);
+  d_->camera = new QCamera(d_->root);
+  camera_selector->setCamera(d_->camera);
+  d_->capture = new QRenderCapture(camera_selector);
+  settings->setActiveFrameGraph(surface_selector);
+  d_->root->addComponent(settings);
+
+  d_->scene = std::make_unique<Scene3D>(d_->root);
+  d_->engine.setRootEntity(Qt3DCore::QEntityPtr(d_->root));
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::resize(QSize size) {
+  if (size == size_) return;
+  size_ = size;
+  d_->colour->setSize(size.width(), size.height());
+  d_->depth->setSize(size.width(), size.height());
+}
+
+void SceneRenderer::renderAsync(const SceneState& scene, const ViewSettings& view,
+                                std::function<void(QImage)> done) {
+  if (d_->busy) {  // keep only the newest request
+    d_->pending = [this, scene, view, done]() { renderAsync(scene, view, done); };
+    return;
+  }
+  d_->busy = true;
+  d_->scene->update(scene, view, double(size_.width()) / size_.height(), d_->camera);
+  QRenderCaptureReply* reply = d_->capture->requestCapture(QRect(QPoint(), size_));
+  connect(reply, &QRenderCaptureReply::completed, this, [this, reply, done]() {
+    QImage img = reply->image().convertToFormat(QImage::Format_RGB32);
+    reply->deleteLater();
+    d_->busy = false;
+    done(std::move(img));
+    if (d_->pending) {
+      auto next = std::move(d_->pending);
+      d_->pending = nullptr;
+      next();
+    }
+  });
+}
+
+QImage SceneRenderer::render(const SceneState& scene, const ViewSettings& view) {
+  // The first frames upload the textures (loaded asynchronously): render until two agree.
+  const int passes = d_->warmed ? 1 : 3;
+  QImage out;
+  for (int i = 0; i < passes; ++i) {
+    QEventLoop loop;
+    renderAsync(scene, view, [&](QImage img) {
+      out = std::move(img);
+      loop.quit();
+    });
+    loop.exec();
+  }
+  d_->warmed = true;
+  return out;
+}
+
+QString SceneRenderer::glDescription() const {
+  QOpenGLContext ctx;
+  ctx.setFormat(QSurfaceFormat::defaultFormat());
+  if (!ctx.create() || !ctx.makeCurrent(&d_->surface)) return QStringLiteral("no OpenGL context");
+  auto* f = ctx.functions();
+  const QString s = QString::fromLatin1(reinterpret_cast<const char*>(f->glGetString(0x1F01))) +
+                    ", " + QString::fromLatin1(reinterpret_cast<const char*>(f->glGetString(0x1F02)));
+  ctx.doneCurrent();
+  return s;
+}
+
+}  // namespace vizir::render

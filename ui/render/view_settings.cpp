@@ -1,0 +1,91 @@
+#include "ui/render/view_settings.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace vizir::render {
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+}
+
+std::optional<ViewKind> viewKindFromString(const std::string& s) {
+  if (s == "orbit") return ViewKind::Orbit;
+  if (s == "chase") return ViewKind::Chase;
+  if (s == "sensor") return ViewKind::Sensor;
+  if (s == "free") return ViewKind::Free;
+  return std::nullopt;
+}
+
+const char* toString(ViewKind v) {
+  switch (v) {
+    case ViewKind::Orbit: return "orbit";
+    case ViewKind::Chase: return "chase";
+    case ViewKind::Sensor: return "sensor";
+    case ViewKind::Free: return "free";
+  }
+  return "?";
+}
+
+CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
+  CameraSetup c;
+  c.fov_deg = view.fov_deg;
+  const Eigen::Vector3d r = s.sat_r_eci_m.normalized();
+  const Eigen::Vector3d h = s.sat_r_eci_m.cross(s.sat_v_eci_m_s).normalized();  // orbit normal
+  const Eigen::Vector3d along = h.cross(r);
+  switch (view.kind) {
+    case ViewKind::Orbit: {  // Earth-centred: behind the satellite's radius, raised off the plane
+      const Eigen::AngleAxisd az(view.azimuth_deg * kDeg, h);
+      const Eigen::Vector3d dir = az * (std::cos(view.elevation_deg * kDeg) * r +
+                                        std::sin(view.elevation_deg * kDeg) * h);
+      c.eye_m = dir * view.distance_m;
+      c.centre_m = Eigen::Vector3d::Zero();
+      c.up = h;
+      c.near_m = std::max(1e4, view.distance_m - 2e7) * 0.5;
+      break;
+    }
+    case ViewKind::Chase: {  // behind and above the satellite, looking at it
+      const Eigen::AngleAxisd az(view.azimuth_deg * kDeg, r);
+      const double d = view.distance_m;
+      const Eigen::Vector3d back = az * (-std::cos(view.elevation_deg * kDeg) * along +
+                                         std::sin(view.elevation_deg * kDeg) * r);
+      c.eye_m = s.sat_r_eci_m + back * d;
+      c.centre_m = s.sat_r_eci_m;
+      c.up = r;
+      c.near_m = d * 0.05;
+      break;
+    }
+    case ViewKind::Sensor: {  // through the camera: +Z boresight, image +X up on the screen
+      const Eigen::Matrix3d R_eci_from_cam = s.q_cam_from_eci.conjugate().toRotationMatrix();
+      c.eye_m = s.sat_r_eci_m;
+      c.centre_m = s.sat_r_eci_m + R_eci_from_cam.col(2) * 1e6;
+      c.up = R_eci_from_cam.col(0);
+      c.fov_deg = view.sensor_fov_deg;
+      c.near_m = 1e4;
+      break;
+    }
+    case ViewKind::Free:
+      c.eye_m = view.free_eye_eci_m;
+      c.centre_m = view.free_centre_eci_m;
+      c.up = view.free_up_eci;
+      c.near_m = 1e4;
+      break;
+  }
+  c.far_m = c.eye_m.norm() + 4e8;
+  return c;
+}
+
+std::optional<Eigen::Vector2d> CameraSetup::project(const Eigen::Vector3d& p, int width,
+                                                    int height) const {
+  const Eigen::Vector3d f = (centre_m - eye_m).normalized();
+  const Eigen::Vector3d right = f.cross(up).normalized();
+  const Eigen::Vector3d u = right.cross(f);
+  const Eigen::Vector3d d = p - eye_m;
+  const double depth = d.dot(f);
+  if (depth <= 0) return std::nullopt;
+  const double t = std::tan(0.5 * fov_deg * kDeg);
+  const double aspect = double(width) / height;
+  const double ndc_x = d.dot(right) / depth / (t * aspect), ndc_y = d.dot(u) / depth / t;
+  return Eigen::Vector2d(0.5 * (ndc_x + 1.0) * width, 0.5 * (1.0 - ndc_y) * height);
+}
+
+}  // namespace vizir::render

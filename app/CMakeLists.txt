@@ -13,3 +13,11 @@ endif()
 if(TARGET vizir)
   target_compile_definitions(vizir PRIVATE VIZIR_VERSION="${PROJECT_VERSION}")
 endif()
+
+# The rendering subcommands (render, map-frame) exist only in the Qt build.
+if(TARGET vizir_render)
+  file(GLOB VIZIR_CLI_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/render/*.cpp)
+  target_sources(vizir-cli PRIVATE ${VIZIR_CLI_RENDER_SOURCES})
+  target_link_libraries(vizir-cli PRIVATE vizir_render Qt6::Concurrent)
+  add_dependencies(vizir-cli qosmesa)
+endif()

@@ -9,6 +9,7 @@
 #include <Qt3DRender/QShaderProgram>
 #include <Qt3DRender/QTechnique>
 #include <Qt3DRender/QTexture>
+#include <Qt3DRender/QTextureImage>
 
 namespace vizir::render {
 namespace {
@@ -36,9 +37,13 @@ QMaterial* materialFromShaders(const char* vs, const char* fs, Qt3DCore::QNode* 
   return material;
 }
 
-QTextureLoader* texture(const QString& path, Qt3DCore::QNode* parent) {
-  auto* t = new QTextureLoader(parent);
-  t->setSource(QUrl::fromLocalFile(path));
+// A plain RGBA8 2D texture from the image file (QTextureImage: mirrored, so t = 1 is the top).
+QAbstractTexture* texture(const QString& path, Qt3DCore::QNode* parent) {
+  auto* t = new QTexture2D(parent);
+  t->setFormat(QAbstractTexture::RGBA8_UNorm);
+  auto* image = new QTextureImage(t);
+  image->setSource(QUrl::fromLocalFile(path));
+  t->addTextureImage(image);
   t->setGenerateMipMaps(false);  // the longitude seam (atan) would pick the smallest mip level
   t->setMinificationFilter(QAbstractTexture::Linear);
   t->setMagnificationFilter(QAbstractTexture::Linear);
@@ -72,8 +77,8 @@ void main() {
   vec3 n = normalize(dirEcef);
   vec2 uv = vec2(atan(n.y, n.x) / (2.0 * PI) + 0.5, 0.5 + asin(clamp(n.z, -1.0, 1.0)) / PI);
   float mu = dot(n, normalize(sunEcef));
-  vec3 day = texture(dayTexture, uv).rgb * (0.25 + 0.75 * max(mu, 0.0));
-  vec3 night = texture(nightTexture, uv).rgb * 0.8 + vec3(0.01, 0.01, 0.03);
+  vec3 day = textureLod(dayTexture, uv, 0.0).rgb * (0.25 + 0.75 * max(mu, 0.0));
+  vec3 night = textureLod(nightTexture, uv, 0.0).rgb * 0.8 + vec3(0.01, 0.01, 0.03);
   fragColor = vec4(mix(night, day, smoothstep(-0.087, 0.087, mu)), 1.0);
 })";
 

@@ -46,7 +46,7 @@ SceneBuilder::SceneBuilder(const Mission& mission, std::shared_ptr<const Guidanc
   const StateEci s0 = plan_->environment().at(std::max(t0_s, 0.0)).eci;
   const double a = 1.0 / (2.0 / s0.r_m.norm() - s0.v_m_s.squaredNorm() / kEarthMu_m3_s2);
   period_s_ = 2.0 * kPi * std::sqrt(a * a * a / kEarthMu_m3_s2);
-  const double lo = std::max(0.0, t0_s - period_s_ / 2 - 1.0), hi = t1_s + period_s_ / 2 + 1.0;
+  const double lo = t0_s - period_s_ / 2 - 1.0, hi = t1_s + period_s_ / 2 + 1.0;
   env_ = std::make_unique<GuidanceEnvironment>(mission, lo, hi);
   const Rgb route_colour{0.2f, 0.8f, 1.0f};
   for (const RouteGuidance& r : plan_->routes()) {

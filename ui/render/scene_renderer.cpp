@@ -58,7 +58,7 @@ SceneRenderer::SceneRenderer(QSize size, QObject* parent)
   d_->root = new Qt3DCore::QEntity;
 
   auto* settings = new QRenderSettings(d_->root);
-  settings->setRenderPolicy(QRenderSettings::OnDemand);
+  settings->setRenderPolicy(QRenderSettings::Always);
   auto* surface_selector = new QRenderSurfaceSelector(settings);
   surface_selector->setSurface(&d_->surface);
   auto* target_selector = new QRenderTargetSelector(surface_selector);

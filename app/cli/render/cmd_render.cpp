@@ -1,0 +1,139 @@
+// vizir-cli render SCENARIO --from T0 --to T1 --fps F --size WxH --view V --out DIR
+//   [--video out.mp4] [--bench]
+#include <QImageWriter>
+#include <QThreadPool>
+#include <QtConcurrent/QtConcurrentRun>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/command.hpp"
+#include "app/cli/progress_printer.hpp"
+#include "app/cli/render/qt_headless.hpp"
+#include "core/guidance/guidance_plan.hpp"
+#include "core/mission/mission_json.hpp"
+#include "core/util/errors.hpp"
+#include "ui/render/overlay.hpp"
+#include "ui/render/scene_builder.hpp"
+#include "ui/render/scene_renderer.hpp"
+
+namespace vizir::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool haveFfmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+
+std::string framePath(const fs::path& dir, int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", k);
+  return (dir / name).string();
+}
+
+// Overlay, PNG (fast zlib level: encoding costs more than rendering, rendering.md), temp file,
+// rename: a frame appears complete or not at all.
+void finishFrame(QImage img, render::SceneState scene, std::string path) {
+  render::paintOverlay(img, scene);
+  const std::string tmp = path + ".tmp";
+  QImageWriter writer(QString::fromStdString(tmp), "png");
+  writer.setQuality(90);  // Qt maps PNG quality q to zlib level (100 - q) * 9 / 100 ~ 1
+  if (!writer.write(img)) throw std::runtime_error("cannot write " + tmp);
+  fs::rename(tmp, path);
+}
+
+int runRender(const std::vector<std::string>& argv) {
+  const Args args(argv, {"from", "to", "fps", "size", "view", "out", "video", "route"}, {"bench"});
+  if (args.positional().size() != 1)
+    throw InputError("usage: vizir-cli render SCENARIO --out DIR (see --help)");
+  const Mission mission = loadMission(args.positional()[0]);
+  const double fps = args.number("fps", 25.0, 0.01, 240.0);
+  const QSize size = parseSize("size", args.value("size").value_or("1280x720"));
+  const std::string view_name = args.value("view").value_or("orbit");
+  const auto view_kind = render::viewKindFromString(view_name);
+  if (!view_kind || *view_kind == render::ViewKind::Free)
+    throw InputError("--view '" + view_name + "': expected orbit, chase or sensor");
+  const fs::path out_dir = args.require("out");
+  const auto video = args.value("video");
+  if (video && !haveFfmpeg())
+    throw InputError("--video " + *video + ": ffmpeg is not installed (apt-get install ffmpeg); "
+                     "render the PNG frames without --video and encode them elsewhere");
+  GuidanceOptions options;
+  if (args.has("route")) options.only_route = args.integer("route", 0, 0, 1 << 20);
+  const Progress progress = terminalProgress("render");
+  const auto plan = GuidancePlan::compute(mission, options, progress);
+  double first = 1e300, last = -1e300;
+  for (const RouteGuidance& r : plan->routes()) first = std::min(first, r.t0_s), last = std::max(last, r.t1_s);
+  const double t0 = args.number("from", first, 0.0, 1e9);
+  const double t1 = args.number("to", last, 0.0, 1e9);
+  if (t1 < t0) throw InputError("--to must not be before --from");
+  const int frames = static_cast<int>(std::floor((t1 - t0) * fps + 1e-9)) + 1;
+  if (frames > 1000000) throw InputError("--fps/--from/--to: more than 10^6 frames");
+
+  auto app = makeHeadlessApplication();
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir))
+    throw InputError("--out " + out_dir.string() + ": cannot create the directory");
+  const render::SceneBuilder builder(mission, plan, t0, t1);
+  render::ViewSettings view;
+  view.kind = *view_kind;
+  if (view.kind == render::ViewKind::Chase) view.distance_m = 2.5e6;
+  render::SceneRenderer renderer(size);
+
+  QThreadPool pool;
+  pool.setMaxThreadCount(std::max(1, QThread::idealThreadCount()));
+  std::deque<QFuture<void>> inflight;
+  const auto start = std::chrono::steady_clock::now();
+  double render_s = 0.0;
+  for (int k = 0; k < frames; ++k) {
+    const double t = t0 + k / fps;
+    render::SceneState scene = builder.at(t);
+    const auto r0 = std::chrono::steady_clock::now();
+    QImage img = renderer.render(scene, view);
+    render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+    if (img.size() != size) throw std::runtime_error("the renderer returned no image");
+    inflight.push_back(QtConcurrent::run(&pool, finishFrame, std::move(img), std::move(scene),
+                                         framePath(out_dir, k)));
+    while (int(inflight.size()) > 2 * pool.maxThreadCount()) {
+      inflight.front().waitForFinished();  // rethrows an encoder's exception
+      inflight.pop_front();
+    }
+    progress(double(k + 1) / frames, "frame " + std::to_string(k + 1) + "/" + std::to_string(frames));
+  }
+  for (auto& f : inflight) f.waitForFinished();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  endProgress();
+  if (args.has("bench"))
+    std::printf("render: %d frames %dx%d in %.2f s: %.1f frames/s including PNG "
+                "(rendering %.1f ms/frame; %s)\n",
+                frames, size.width(), size.height(), wall, frames / wall, 1e3 * render_s / frames,
+                renderer.glDescription().toStdString().c_str());
+  if (video) {
+    const std::string tmp = *video + ".tmp.mp4";
+    const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(fps) +
+                            " -i '" + (out_dir / "frame_%05d.png").string() +
+                            "' -pix_fmt yuv420p -c:v libx264 '" + tmp + "'";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("ffmpeg failed: " + cmd);
+    fs::rename(tmp, *video);
+  }
+  return 0;
+}
+
+const CommandRegistration kRender{Command{
+    "render", "headless frames of the 3D animation (PNG, optional mp4 through ffmpeg)",
+    "usage: vizir-cli render SCENARIO --out DIR [--from T0] [--to T1] [--fps F] [--size WxH]\n"
+    "                        [--view orbit|chase|sensor] [--route N] [--video out.mp4] [--bench]\n\n"
+    "Renders the 3D animation (Earth lit by the Sun, orbit, ground track, satellite, line of\n"
+    "sight, footprints, swath coloured by smear, routes, overlay) from T0 to T1 (seconds after\n"
+    "the epoch; default: the routes' span) at F frames per second (default 25) into\n"
+    "DIR/frame_00000.png ... (default size 1280x720, view orbit). No X server or GPU is needed:\n"
+    "the project's osmesa Qt platform is loaded from <exe>/../plugins/platforms unless\n"
+    "QT_QPA_PLATFORM is set. PNG encoding runs on worker threads. --video encodes the frames\n"
+    "with ffmpeg (exit 2 when ffmpeg is not installed). --bench prints frames per second.\n",
+    runRender}};
+
+}  // namespace
+}  // namespace vizir::cli

@@ -7,6 +7,7 @@
 #include "core/earth/ray_ellipsoid.hpp"
 #include "core/frames/eci_ecef.hpp"
 #include "core/guidance/alignment_law.hpp"
+#include "core/guidance/path_segments.hpp"
 #include "core/guidance/route_following_law.hpp"
 #include "core/guidance/zero_pitch_law.hpp"
 #include "core/imaging/sight.hpp"
@@ -39,7 +40,8 @@ double pathDurationBound_s(const Mission& m, const Ellipsoid& earth, const Route
 
 double routeEndBound_s(const Mission& m, const Ellipsoid& earth, const RouteSpec& r) {
   if (r.kind == RouteKind::Track) return r.start_s + r.duration_s.value_or(kDefaultTrackDuration_s);
-  return r.start_s + std::min(r.duration_s.value_or(1e9), pathDurationBound_s(m, earth, r));
+  const double path = r.start_s + std::min(r.duration_s.value_or(1e9), pathDurationBound_s(m, earth, r));
+  return isSegmentedRoute(r) ? segmentedRouteEndBound_s(r, path) : path;
 }
 
 RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k,
@@ -118,11 +120,16 @@ std::shared_ptr<const GuidancePlan> GuidancePlan::compute(const Mission& mission
   }
   plan->env_ = std::make_unique<GuidanceEnvironment>(mission, std::max(0.0, t0 - 120.0), t1 + 120.0);
   const int n = static_cast<int>(mission.routes.size());
+  const SegmentContext ctx{mission, *plan->env_, options.node_step_s, SlewLimits::fromMission(mission)};
+  std::vector<std::vector<RouteGuidance>> built;
   for (int k = 0; k < n; ++k) {
     if (options.only_route && *options.only_route != k) continue;
     progress(double(k) / n, "guidance of " + routeLabel(mission, k));
     try {
-      plan->routes_.push_back(buildRoute(mission, *plan->env_, k, options.node_step_s));
+      if (isSegmentedRoute(mission.routes[k]))
+        built.push_back(buildSegmentedRoute(ctx, k));
+      else
+        built.push_back({buildRoute(mission, *plan->env_, k, options.node_step_s)});
     } catch (const NoSolutionError& e) {
       throw NoSolutionError(routeLabel(mission, k) + ": " + e.what());
     } catch (const Cancelled&) {
@@ -131,6 +138,7 @@ std::shared_ptr<const GuidancePlan> GuidancePlan::compute(const Mission& mission
       throw InputError(routeLabel(mission, k) + ": " + e.what());
     }
   }
+  plan->routes_ = joinRoutesWithSlews(ctx, std::move(built), [&](int k) { return routeLabel(mission, k); });
   progress(1.0, "guidance done");
   return plan;
 }

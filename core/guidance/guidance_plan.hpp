@@ -33,6 +33,8 @@ struct GuidanceSample {
   ImageVelocity residual_centre, residual_left, residual_right;
 };
 
+/// One stretch of guidance: a route, one leg/strip/look of a route (several entries with the same
+/// route_index), or a slew between them (route_index -1, no law, core/guidance/slew.hpp).
 struct RouteGuidance {
   int route_index = 0;
   std::string name;
@@ -42,6 +44,9 @@ struct RouteGuidance {
   std::shared_ptr<const RouteCurve> curve;  ///< path-following routes
   std::shared_ptr<const AttitudeLaw> law;
   AttitudeTrack track;  ///< q_cam_from_ecef, w_cam_ecef (camera axes)
+  /// Curve routes: max geodesic curvature and the limit of 000 eq 12 (checked before computing).
+  double max_curvature_1_m = 0.0;
+  double curvature_limit_1_m = 0.0;
 };
 
 struct GuidanceOptions {
@@ -56,6 +61,7 @@ class GuidancePlan {
                                                      const GuidanceOptions& options = {},
                                                      const Progress& progress = {});
 
+  /// Every stretch in time order: routes' segments and the slews joining consecutive ones.
   const std::vector<RouteGuidance>& routes() const { return routes_; }
   const GuidanceEnvironment& environment() const { return *env_; }
   /// The published state on route k at time t (clamped to the route's span).

@@ -1,0 +1,47 @@
+// vizir-cli represent SCENARIO --interval-s T --out fit.json [--route N]
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/command.hpp"
+#include "app/cli/progress_printer.hpp"
+#include "core/earth/constants.hpp"
+#include "core/guidance/guidance_plan.hpp"
+#include "core/guidance/guidance_representation.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/mission/mission_json.hpp"
+
+namespace vizir::cli {
+namespace {
+
+int runRepresent(const std::vector<std::string>& argv) {
+  const Args args(argv, {"out", "interval-s", "route"}, {});
+  if (args.positional().size() != 1)
+    throw InputError("usage: vizir-cli represent SCENARIO --interval-s T --out fit.json (see --help)");
+  const Mission mission = loadMission(args.positional()[0]);
+  const double interval = args.number("interval-s", 10.0, 1e-2, 86400.0);
+  const std::string out_path = args.value("out").value_or("fit.json");
+  GuidanceOptions options;
+  if (args.has("route")) options.only_route = args.integer("route", 0, 0, 1 << 20);
+  const auto plan = GuidancePlan::compute(mission, options, terminalProgress("represent"));
+  const auto routes = representGuidance(*plan, interval);
+  writeFileAtomic(out_path, representationJson(routes, interval));
+  endProgress();
+  for (const RouteRepresentation& r : routes)
+    std::printf("route %d: %zu intervals, max angle error %.3g arcsec, max rate error %.3g deg/s\n",
+                r.route_index, r.intervals.size(), r.max_angle_error_rad * kRadToDeg * 3600.0,
+                r.max_rate_error_rad_s * kRadToDeg);
+  return 0;
+}
+
+const CommandRegistration kRepresent{Command{
+    "represent", "fits each route's guidance with 7th-order MRP polynomials (JSON)",
+    "usage: vizir-cli represent SCENARIO [--interval-s T] [--out fit.json] [--route N]\n\n"
+    "Computes the guidance, then represents each route's inertial attitude\n"
+    "Lambda = q_eci_from_cam by one 7th-order vector polynomial in the modified Rodrigues\n"
+    "parameters per interval of T seconds (default 10; 001 eqs 4-9), glued smoothly, and\n"
+    "writes the coefficients and, per route, max_angle_error_arcsec and max_rate_error_deg_s\n"
+    "(001's error quaternion, sampled every 0.01 s). Slews are not represented.\n",
+    runRepresent}};
+
+}  // namespace
+}  // namespace vizir::cli

@@ -35,9 +35,10 @@ int runGuidance(const std::vector<std::string>& argv) {
 const CommandRegistration kGuidance{Command{
     "guidance", "guidance laws for every route: attitude, rate, acceleration (CSV)",
     "usage: vizir-cli guidance SCENARIO [--out guidance.csv] [--step S] [--route N]\n\n"
-    "Computes each route's guidance law (track: zero_pitch, alignment; orthodromic:\n"
-    "route_following) and writes one row every S seconds (default 0.1) from the route's start\n"
-    "to its end, with the columns of interfaces.md (t_s, route, r/v ECEF, q_cam_from_ecef,\n"
+    "Computes each route's guidance law (track: zero_pitch, alignment; orthodromic, curve,\n"
+    "area, stereo: route_following) and the slews between consecutive routes, legs, strips\n"
+    "and looks (rows with route = -1), and writes one row every S seconds (default 0.1) of\n"
+    "each stretch in time order, with the columns of interfaces.md (t_s, route, r/v ECEF, q_cam_from_ecef,\n"
     "q_cam_from_eci, w_cam_eci, eps_cam_eci, target lat/lon/h) followed by ours (README).\n"
     "--route N computes route N only. A route that cannot be imaged (out of reach, sight line\n"
     "off the Earth) is reported with its time, exit status 2, and no file is written.\n",

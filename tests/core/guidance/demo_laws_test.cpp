@@ -62,9 +62,10 @@ constexpr double kMmS = 1e-3;
 
 TEST(DemoLaws, ReprojectedImageMotionEqualsTheModelAndMeetsEachLawsConditions) {
   const GuidancePlan& plan = demoPlan();
-  ASSERT_EQ(plan.routes().size(), 3u);
+  ASSERT_EQ(plan.routes().size(), 5u);  // three routes joined by two slews
   double worst_model_gap = 0, worst_align_edge = 0;
   for (const RouteGuidance& route : plan.routes()) {
+    if (route.route_index < 0) continue;  // slews: no imaging condition
     for (double t = route.t0_s + 0.05; t < route.t1_s - 0.05; t += 3.7) {
       const Measured m = reprojected(plan, route, t);
       const GuidanceSample s = plan.sample(route, t);
@@ -91,7 +92,8 @@ TEST(DemoLaws, ReprojectedImageMotionEqualsTheModelAndMeetsEachLawsConditions) {
 
 TEST(DemoLaws, ZeroPitchHoldsPitchZeroAndRollConstant) {
   const GuidancePlan& plan = demoPlan();
-  const RouteGuidance& route = plan.routes()[2];
+  const RouteGuidance& route = plan.routes()[4];
+  ASSERT_EQ(route.route_index, 2);
   for (double t = route.t0_s; t <= route.t1_s; t += 5.0) {
     const GuidanceSample s = plan.sample(route, t);
     EXPECT_NEAR(s.angles.pitch_rad * kRadToDeg, 0.0, 1e-8);
@@ -101,7 +103,8 @@ TEST(DemoLaws, ZeroPitchHoldsPitchZeroAndRollConstant) {
 
 TEST(DemoLaws, RouteFollowingBoresightTraceStaysOnTheGeodesic) {
   const GuidancePlan& plan = demoPlan();
-  const RouteGuidance& route = plan.routes()[1];
+  const RouteGuidance& route = plan.routes()[2];
+  ASSERT_EQ(route.route_index, 1);
   const Ellipsoid& earth = plan.environment().ellipsoid();
   const GeographicLib::Geodesic g(earth.a_m(), earth.f());
   const GeographicLib::GeodesicLine line = g.InverseLine(43.5, 152.0, 47.4, 150.9);

@@ -28,12 +28,16 @@ TEST(OptimalTrackLaw, BeatsAlignmentAlongTheRouteAndKeepsTheLongitudinalResidual
   // off-centre array.
   Mission m = seedMission();
   m.routes[1].start_s = m.routes[0].start_s;
-  const auto plan = GuidancePlan::compute(m);
-  const RouteGuidance& opt = plan->routes()[0];
-  const RouteGuidance& align = plan->routes()[1];
+  // The two routes overlap in time, so each is computed on its own (no slew between them).
+  GuidanceOptions only0, only1;
+  only0.only_route = 0;
+  only1.only_route = 1;
+  const auto plan0 = GuidancePlan::compute(m, only0), plan1 = GuidancePlan::compute(m, only1);
+  const RouteGuidance& opt = plan0->routes()[0];
+  const RouteGuidance& align = plan1->routes()[0];
   double worst_opt = 0, worst_align = 0, worst_long = 0;
   for (double t = 0.0; t <= 20.0; t += 0.5) {
-    const GuidanceSample so = plan->sample(opt, t), sa = plan->sample(align, t);
+    const GuidanceSample so = plan0->sample(opt, t), sa = plan1->sample(align, t);
     worst_opt = std::max(worst_opt, edgeRms(so));
     worst_align = std::max(worst_align, edgeRms(sa));
     worst_long = std::max({worst_long, std::abs(so.residual_left.vx_m_s), std::abs(so.residual_right.vx_m_s)});
@@ -43,7 +47,7 @@ TEST(OptimalTrackLaw, BeatsAlignmentAlongTheRouteAndKeepsTheLongitudinalResidual
   EXPECT_LT(worst_opt, 0.5 * worst_align);  // measured: 0.014 vs 0.083 mm/s
   EXPECT_LT(worst_long, 1e-6);  // the track's own rate, C2-interpolated: 1 um/s
   // The start attitude has the given pitch and roll.
-  const GuidanceSample s0 = plan->sample(opt, 0.0);
+  const GuidanceSample s0 = plan0->sample(opt, 0.0);
   EXPECT_NEAR(s0.angles.pitch_rad * kRadToDeg, 10.0, 1e-6);
   EXPECT_NEAR(s0.angles.roll_rad * kRadToDeg, -30.0, 1e-6);
 }

@@ -107,7 +107,7 @@ TEST(DemoLaws, RouteFollowingBoresightTraceStaysOnTheGeodesic) {
   ASSERT_EQ(route.route_index, 1);
   const Ellipsoid& earth = plan.environment().ellipsoid();
   const GeographicLib::Geodesic g(earth.a_m(), earth.f());
-  const GeographicLib::GeodesicLine line = g.InverseLine(43.5, 152.0, 47.4, 150.9);
+  const GeographicLib::GeodesicLine line = g.InverseLine(43.5, 8.4, 47.4, 7.3);
   double worst = 0.0;
   for (double t = route.t0_s; t <= route.t1_s; t += 2.0) {
     const GuidanceSample s = plan.sample(route, t);

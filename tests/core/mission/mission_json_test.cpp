@@ -261,7 +261,7 @@ TEST(ScenarioRoundTrip, DemoIsAFixedPoint) {
   EXPECT_EQ(*back.controller.bandwidth_hz, 0.1);
   ASSERT_EQ(back.routes.size(), 3u);
   EXPECT_EQ(back.routes[2].law, LawKind::ZeroPitch);
-  EXPECT_EQ(back.routes[1].points_deg[1].lon_deg, 150.9);
+  EXPECT_EQ(back.routes[1].points_deg[1].lon_deg, 7.3);
 }
 
 TEST(ScenarioRoundTrip, EveryOptionalFieldSurvives) {

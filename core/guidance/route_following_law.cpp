@@ -67,6 +67,9 @@ RouteFollowingLaw::RouteFollowingLaw(const GuidanceEnvironment& env, const Route
     s_nodes_.push_back(rk4Step(t, s, step_s));
     t += step_s;
   }
+  s_dot_nodes_.resize(s_nodes_.size());
+  for (size_t k = 0; k < s_nodes_.size(); ++k)
+    s_dot_nodes_[k] = sRate(t_first_ + k * step_s, s_nodes_[k]);
 }
 
 double RouteFollowingLaw::sRate(double t_s, double s_m) const {
@@ -102,7 +105,13 @@ double RouteFollowingLaw::arcLengthAt(double t_s) const {
   const double u = (t_s - t_first_) / step_s_;
   const long k = std::clamp<long>(static_cast<long>(std::floor(u)), 0, s_nodes_.size() - 2);
   const double tk = t_first_ + k * step_s_;
-  return t_s == tk ? s_nodes_[k] : rk4Step(tk, s_nodes_[k], t_s - tk);
+  // While the nodes are being built (the end-time search) there is no rate table yet.
+  if (s_dot_nodes_.size() != s_nodes_.size())
+    return t_s == tk ? s_nodes_[k] : rk4Step(tk, s_nodes_[k], t_s - tk);
+  const double x = (t_s - tk) / step_s_, h = step_s_;
+  const double x2 = x * x, x3 = x2 * x;
+  return (2 * x3 - 3 * x2 + 1) * s_nodes_[k] + (x3 - 2 * x2 + x) * h * s_dot_nodes_[k] +
+         (-2 * x3 + 3 * x2) * s_nodes_[k + 1] + (x3 - x2) * h * s_dot_nodes_[k + 1];
 }
 
 Eigen::Quaterniond RouteFollowingLaw::q_cam_from_ecef(double t_s) const {

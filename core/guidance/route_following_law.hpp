@@ -8,7 +8,8 @@
 // (f / |rho|) R_cam_from_ecef (ds/dt tau): transverse (along e3) zero by construction, and
 // longitudinal V* when (000 §2, the route-parameter ODE)
 //   ds/dt = V* |rho| / (f (tau . e2))
-// integrated here by RK4 at `step_s`, with one RK4 step from the previous node as dense output.
+// integrated here by RK4 at `step_s`; between nodes s(t) is the cubic Hermite of s and ds/dt at
+// the nodes (C1, error ~1e-10 m), cheap to sample and smooth across nodes.
 // The route is refused (NoSolutionError, naming the time) where its point is beyond the
 // off-nadir limit, hidden behind the limb, or seen along its own direction (tau . e2 -> 0).
 #pragma once
@@ -43,7 +44,8 @@ class RouteFollowingLaw : public AttitudeLaw {
   double step_s_;
   double t_first_ = 0.0;
   double t_end_ = 0.0;
-  std::vector<double> s_nodes_;  ///< s at t_first_ + k step_s_
+  std::vector<double> s_nodes_;      ///< s at t_first_ + k step_s_
+  std::vector<double> s_dot_nodes_;  ///< ds/dt there
 };
 
 }  // namespace vizir

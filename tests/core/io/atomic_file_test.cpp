@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,6 +76,24 @@ TEST(AtomicFile, UnwritableDirectoryThrowsNamingPath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_vizir/x.csv"), std::string::npos);
   }
+}
+
+}  // namespace vizir
+
+#include "core/io/csv_writer.hpp"
+
+namespace vizir {
+
+TEST(CsvWriter, NumbersRoundTripExactlyAndMissingValuesAreEmpty) {
+  const double values[] = {0.1, 1.0 / 3.0, -6.02214076e23, 5e-324, 535.0, 7.2921158553e-5};
+  for (double x : values) {
+    CsvRow row;
+    row.add(x);
+    EXPECT_EQ(std::strtod(row.text().c_str(), nullptr), x) << row.text();
+  }
+  CsvRow row;
+  row.add(1.5).add(std::nan("")).add(3);
+  EXPECT_EQ(row.text(), "1.5,,3");
 }
 
 }  // namespace vizir

@@ -7,12 +7,38 @@
 #include "core/guidance/guidance_plan.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/telemetry/aem.hpp"
+#include "core/telemetry/oem.hpp"
+#include "app/cli/telemetry_input.hpp"
 
 namespace vizir::cli {
 namespace {
 
+/// The guidance as a CCSDS AEM (q_cam_from_eci, REF_FRAME_B = INSTRUMENT_1 = the camera, one
+/// segment per route) or OEM (the orbit at the same output times).
+std::string ccsdsText(const GuidancePlan& plan, const Mission& mission, double step,
+                      const std::string& format) {
+  const JulianDate2 epoch = missionEpochUtc(mission);
+  if (format == "aem") {
+    std::vector<std::vector<AemAttitude>> segments;
+    for (const RouteGuidance& route : plan.routes()) {
+      segments.emplace_back();
+      for (double t : outputTimes(route.t0_s, route.t1_s, step))
+        segments.back().push_back({t, plan.sample(route, t).q_cam_from_eci});
+    }
+    return aemText(segments, epoch, "VIZIR", "INSTRUMENT_1",
+                   "vizir guidance: INSTRUMENT_1 is the camera frame (+Z boresight, +X along the "
+                   "detector columns), the attitude q_cam_from_eci; one segment per route");
+  }
+  std::vector<OemState> states;
+  for (const RouteGuidance& route : plan.routes())
+    for (double t : outputTimes(route.t0_s, route.t1_s, step))
+      if (states.empty() || t > states.back().t_s) states.push_back({t, plan.sample(route, t).eci});
+  return oemText(states, epoch, "VIZIR");
+}
+
 int runGuidance(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "step", "route"}, {});
+  const Args args(argv, {"out", "step", "route", "format"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli guidance SCENARIO --out guidance.csv (see --help)");
   const Mission mission = loadMission(args.positional()[0]);
@@ -20,8 +46,16 @@ int runGuidance(const std::vector<std::string>& argv) {
   const std::string out_path = args.value("out").value_or("guidance.csv");
   GuidanceOptions options;
   if (args.has("route")) options.only_route = args.integer("route", 0, 0, 1 << 20);
+  const std::string format = args.value("format").value_or("csv");
+  if (format != "csv" && format != "aem" && format != "oem")
+    throw InputError("--format: expected csv, aem or oem, got '" + format + "'");
   const Progress progress = terminalProgress("guidance");
   const auto plan = GuidancePlan::compute(mission, options, progress);
+  if (format != "csv") {
+    writeFileAtomic(out_path, ccsdsText(*plan, mission, step, format));
+    endProgress();
+    return 0;
+  }
   AtomicOutputFile out(out_path);
   writeCsvHeader(out.stream(), guidanceCsvColumns());
   for (const RouteGuidance& route : plan->routes())
@@ -34,13 +68,17 @@ int runGuidance(const std::vector<std::string>& argv) {
 
 const CommandRegistration kGuidance{Command{
     "guidance", "guidance laws for every route: attitude, rate, acceleration (CSV)",
-    "usage: vizir-cli guidance SCENARIO [--out guidance.csv] [--step S] [--route N]\n\n"
+    "usage: vizir-cli guidance SCENARIO [--out guidance.csv] [--step S] [--route N]\n"
+    "                          [--format csv|aem|oem]\n\n"
     "Computes each route's guidance law (track: zero_pitch, alignment; orthodromic:\n"
     "route_following) and writes one row every S seconds (default 0.1) from the route's start\n"
     "to its end, with the columns of interfaces.md (t_s, route, r/v ECEF, q_cam_from_ecef,\n"
     "q_cam_from_eci, w_cam_eci, eps_cam_eci, target lat/lon/h) followed by ours (README).\n"
     "--route N computes route N only. A route that cannot be imaged (out of reach, sight line\n"
-    "off the Earth) is reported with its time, exit status 2, and no file is written.\n",
+    "off the Earth) is reported with its time, exit status 2, and no file is written.\n"
+    "--format aem writes the camera attitude q_cam_from_eci as a CCSDS AEM (REF_FRAME_A GCRF,\n"
+    "REF_FRAME_B INSTRUMENT_1 = the camera, A2B, one segment per route); --format oem writes\n"
+    "the orbit at the same times as a CCSDS OEM (GCRF, km, km/s), both with UTC epochs.\n",
     runGuidance}};
 
 }  // namespace

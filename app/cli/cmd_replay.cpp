@@ -1,0 +1,81 @@
+// vizir-cli replay TELEMETRY [--attitude AEM] [--scenario S] [--smooth none|auto] [--step S]
+//                  [--max-gap-s G] --out replay.csv
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/command.hpp"
+#include "app/cli/telemetry_input.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/mission/mission_json.hpp"
+#include "core/telemetry/replay_csv.hpp"
+#include "core/util/errors.hpp"
+
+namespace vizir::cli {
+namespace {
+
+void printSummary(const char* block, const ReplayBlockSummary& s) {
+  if (!s.samples) return;
+  std::fprintf(stderr, "replay: %s: %zu samples, period %.6g s, %zu run(s) (gaps > %.6g s), %zu outlier(s), %s\n",
+               block, s.samples, s.period_s, s.runs, s.max_gap_s, s.outliers,
+               s.smoothed ? "smoothed" : "not smoothed");
+}
+
+int runReplay(const std::vector<std::string>& argv) {
+  const Args args(argv, {"out", "step", "scenario", "smooth", "max-gap-s", "attitude"}, {});
+  if (args.positional().size() != 1)
+    throw InputError("usage: vizir-cli replay TELEMETRY --out replay.csv (see --help)");
+  std::optional<JulianDate2> epoch;
+  if (args.has("scenario")) epoch = missionEpochUtc(loadMission(args.require("scenario")));
+  Telemetry tm = readAnyTelemetry(args.positional()[0], epoch);
+  if (args.has("attitude")) {
+    const Telemetry att = readAnyTelemetry(args.require("attitude"), epoch ? epoch : tm.epoch_utc);
+    tm = mergeTelemetry(std::move(tm), att);
+  }
+  ReplayOptions options;
+  const std::string smooth = args.value("smooth").value_or("auto");
+  if (smooth != "auto" && smooth != "none")
+    throw InputError("--smooth: expected auto or none, got '" + smooth + "'");
+  options.smooth = smooth == "auto";
+  if (args.has("max-gap-s")) options.max_gap_s = args.number("max-gap-s", 0.0, 1e-6, 1e9);
+  const TelemetryReplay replay = TelemetryReplay::build(tm, options);
+  double period = 1.0;
+  for (const ReplayBlockSummary* s : {&replay.positionSummary(), &replay.attitudeSummary()})
+    if (s->samples && s->period_s > 0.0) period = std::min(period == 1.0 ? s->period_s : period, s->period_s);
+  const double step = args.number("step", period, 1e-4, 86400.0);
+  AtomicOutputFile out(args.value("out").value_or("replay.csv"));
+  writeCsvHeader(out.stream(), replayCsvColumns());
+  std::optional<MissionClock> clock;
+  if (replay.epochUtc()) clock.emplace(*replay.epochUtc());
+  for (double t : outputTimes(replay.t0_s(), replay.t1_s(), step))
+    writeCsvRow(out.stream(), replayCsvRow(replay.at(t), clock ? &*clock : nullptr));
+  out.commit();
+  printSummary("position", replay.positionSummary());
+  printSummary("attitude", replay.attitudeSummary());
+  const size_t shown = std::min<size_t>(replay.events().size(), 200);
+  for (size_t i = 0; i < shown; ++i) {
+    const ReplayEvent& e = replay.events()[i];
+    std::fprintf(stderr, "replay: t = %.6f s%s: %s\n", e.t_s,
+                 e.line ? (" (line " + std::to_string(e.line) + ")").c_str() : "", e.message.c_str());
+  }
+  if (shown < replay.events().size())
+    std::fprintf(stderr, "replay: ... and %zu more\n", replay.events().size() - shown);
+  return 0;
+}
+
+const CommandRegistration kReplay{Command{
+    "replay", "telemetry in (CSV, CCSDS OEM/AEM), smoothed and interpolated motion out (CSV)",
+    "usage: vizir-cli replay TELEMETRY [--attitude AEMFILE] [--scenario S] [--smooth auto|none]\n"
+    "                        [--step S] [--max-gap-s G] [--out replay.csv]\n\n"
+    "TELEMETRY is a telemetry CSV (interfaces.md), a CCSDS OEM or a CCSDS AEM (KVN), told apart\n"
+    "by the first line; --attitude adds a second file (typically an AEM beside an OEM).\n"
+    "--scenario supplies the epoch (t_s counts from it; needed to put relative CSV times on\n"
+    "the calendar). --smooth auto (default): 001's sliding least-squares smoothing with outlier\n"
+    "rejection; none: the samples as they are. Then positions are interpolated orbit-aware\n"
+    "(two-body + J2 from both neighbouring samples, blended) and attitudes by a C2 spline of\n"
+    "MRPs. --step: output step (default: the telemetry period). --max-gap-s: longer gaps are\n"
+    "left empty with gap = 1 (default 3 periods). Gaps, outliers, duplicates, out-of-order\n"
+    "times, sign flips and dropped samples are reported on stderr with their times.\n",
+    runReplay}};
+
+}  // namespace
+}  // namespace vizir::cli

@@ -1,0 +1,63 @@
+#include "core/math/cubic_spline.hpp"
+
+#include <algorithm>
+
+#include "core/util/errors.hpp"
+
+namespace vizir {
+
+std::vector<Eigen::Vector3d> solveTridiagonal(const std::vector<double>& sub,
+                                              const std::vector<double>& diag,
+                                              const std::vector<double>& sup,
+                                              std::vector<Eigen::Vector3d> rhs) {
+  const size_t n = diag.size();
+  if (n == 0) return rhs;
+  std::vector<double> c(n, 0.0);  // modified super-diagonal
+  double beta = diag[0];
+  c[0] = n > 1 ? sup[0] / beta : 0.0;
+  rhs[0] /= beta;
+  for (size_t i = 1; i < n; ++i) {
+    beta = diag[i] - sub[i] * c[i - 1];
+    if (i + 1 < n) c[i] = sup[i] / beta;
+    rhs[i] = (rhs[i] - sub[i] * rhs[i - 1]) / beta;
+  }
+  for (size_t i = n - 1; i-- > 0;) rhs[i] -= c[i] * rhs[i + 1];
+  return rhs;
+}
+
+CubicSpline3::CubicSpline3(std::vector<double> t_s, std::vector<Eigen::Vector3d> p,
+                           const Eigen::Vector3d& d0, const Eigen::Vector3d& dn)
+    : t_(std::move(t_s)), p_(std::move(p)) {
+  const size_t n1 = t_.size();
+  if (n1 < 2 || p_.size() != n1) throw InputError("cubic spline: need at least two knots");
+  for (size_t k = 1; k < n1; ++k)
+    if (!(t_[k] > t_[k - 1])) throw InputError("cubic spline: knot times must increase strictly");
+  dp_.assign(n1, Eigen::Vector3d::Zero());
+  dp_.front() = d0;
+  dp_.back() = dn;
+  const size_t m = n1 - 2;  // interior unknowns p'_1 .. p'_{n-1}
+  if (m == 0) return;
+  std::vector<double> sub(m), diag(m), sup(m);
+  std::vector<Eigen::Vector3d> rhs(m);
+  for (size_t i = 0; i < m; ++i) {
+    const size_t k = i + 1;
+    const double hl = t_[k] - t_[k - 1], hr = t_[k + 1] - t_[k];
+    sub[i] = hr;
+    diag[i] = 2.0 * (hl + hr);
+    sup[i] = hl;
+    rhs[i] = 3.0 * (hr * (p_[k] - p_[k - 1]) / hl + hl * (p_[k + 1] - p_[k]) / hr);
+  }
+  rhs.front() -= sub.front() * d0;  // known end derivatives move to the right-hand side
+  rhs.back() -= sup.back() * dn;
+  const std::vector<Eigen::Vector3d> x = solveTridiagonal(sub, diag, sup, std::move(rhs));
+  for (size_t i = 0; i < m; ++i) dp_[i + 1] = x[i];
+}
+
+Hermite3d CubicSpline3::at(double t_s) const {
+  const double t = std::clamp(t_s, t_.front(), t_.back());
+  size_t k = static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
+  k = std::clamp<size_t>(k, 1, t_.size() - 1) - 1;
+  return cubicHermite(p_[k], dp_[k], p_[k + 1], dp_[k + 1], t_[k + 1] - t_[k], t - t_[k]);
+}
+
+}  // namespace vizir

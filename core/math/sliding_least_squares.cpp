@@ -1,0 +1,116 @@
+#include "core/math/sliding_least_squares.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vizir {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+  return v[mid];
+}
+
+/// Fits [b, e) with robust rejection; marks rejected samples in `outlier`.
+SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, size_t b,
+                      const Eigen::VectorXd& sigma, const SlidingOptions& o,
+                      std::vector<char>& outlier) {
+  const size_t n = static_cast<size_t>(y.rows());
+  const std::vector<double> t(t_s.begin() + static_cast<std::ptrdiff_t>(b),
+                              t_s.begin() + static_cast<std::ptrdiff_t>(b + n));
+  std::vector<char> use(n);
+  for (size_t i = 0; i < n; ++i) use[i] = outlier[b + i] ? 0 : 1;
+  SlidingSegment seg;
+  seg.begin = b;
+  seg.end = b + n;
+  for (int pass = 0; pass < 4; ++pass) {
+    seg.fit = fitPolynomial(t, y, use, o.degree);
+    double worst = 0.0, sum2 = 0.0;
+    size_t worst_i = n, used = 0;
+    for (size_t i = 0; i < n; ++i) {
+      if (!use[i]) continue;
+      const Eigen::VectorXd r =
+          (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
+      const double rn = r.norm();
+      sum2 += r.squaredNorm();
+      ++used;
+      if (rn > worst) worst = rn, worst_i = i;
+    }
+    const double dof = std::max(1.0, double(used) - double(o.degree + 1)) * double(y.cols());
+    seg.rms_normalised = std::sqrt(sum2 / dof);
+    if (worst_i == n || worst <= o.outlier_threshold) break;
+    // Reject every sample beyond the threshold at once (several outliers in one segment).
+    for (size_t i = 0; i < n; ++i) {
+      if (!use[i]) continue;
+      const Eigen::VectorXd r =
+          (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
+      if (r.norm() > o.outlier_threshold) use[i] = 0;
+    }
+  }
+  seg.smoothed = seg.rms_normalised <= o.fit_tolerance;
+  if (seg.smoothed)
+    for (size_t i = 0; i < n; ++i)
+      if (!use[i]) outlier[b + i] = 1;
+  return seg;
+}
+
+}  // namespace
+
+SlidingFit slidingLeastSquares(const std::vector<double>& t_s,
+                               const std::function<Eigen::MatrixXd(size_t, size_t)>& local,
+                               const Eigen::VectorXd& noise_sigma, const SlidingOptions& o) {
+  SlidingFit out;
+  const size_t n = t_s.size();
+  out.outlier.assign(n, 0);
+  const size_t min_pts = static_cast<size_t>(o.minPoints());
+  const size_t ov = static_cast<size_t>(o.overlap);
+  if (n < min_pts) {
+    if (n > 0) out.segments.push_back(SlidingSegment{0, n, false, {}, 0.0});
+    return out;
+  }
+  const double period = (t_s.back() - t_s.front()) / double(n - 1);
+  const size_t nominal = std::max(min_pts, static_cast<size_t>(std::lround(o.span_s / period)) + 1);
+  size_t length = nominal, b = 0;
+  for (;;) {
+    size_t e = std::min(n, b + length);
+    if (n - e < min_pts) e = n;  // no short tail segment
+    std::vector<char> trial = out.outlier;
+    SlidingSegment seg = fitOne(t_s, local(b, e), b, noise_sigma, o, trial);
+    if (!seg.smoothed && e - b >= 2 * min_pts) {
+      length = std::max(min_pts, (e - b) / 2);
+      continue;
+    }
+    out.outlier = std::move(trial);
+    out.segments.push_back(std::move(seg));
+    if (e == n) break;
+    b = e - ov;
+    length = std::min(nominal, 2 * length);
+  }
+  return out;
+}
+
+double overlapWeight(size_t i, const SlidingSegment& earlier, const SlidingSegment& later) {
+  const double width = double(earlier.end - later.begin) + 1.0;
+  return std::clamp(double(i - later.begin + 1) / width, 0.0, 1.0);
+}
+
+Eigen::VectorXd noiseSigmaFromDifferences(const Eigen::MatrixXd& y) {
+  const Eigen::Index n = y.rows(), m = y.cols();
+  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(m);
+  if (n < 9) return sigma;
+  static const double c[9] = {1, -8, 28, -56, 70, -56, 28, -8, 1};  // sum of squares 12870
+  for (Eigen::Index j = 0; j < m; ++j) {
+    std::vector<double> d(static_cast<size_t>(n - 8));
+    for (Eigen::Index i = 0; i + 8 < n; ++i) {
+      double x = 0.0;
+      for (int k = 0; k < 9; ++k) x += c[k] * y(i + k, j);
+      d[static_cast<size_t>(i)] = std::abs(x);
+    }
+    sigma(j) = 1.4826 * median(std::move(d)) / std::sqrt(12870.0);
+  }
+  return sigma;
+}
+
+}  // namespace vizir

@@ -1,0 +1,61 @@
+// Sliding least-squares polynomial smoothing over overlapping segments (001, "animation": the
+// telemetry arrays are cut into segments of various lengths that overlap their neighbours by
+// 7 samples, each fitted by least squares; 7th-order polynomials on routes).
+//
+// Our segment choice (001 says "algorithmically assigned" and no more): segments start at the
+// nominal span; a segment whose fit does not explain its samples down to the noise (normalised
+// residual RMS above `fit_tolerance`) is halved, down to `minPoints()`, so that a slew's
+// acceleration switch gets its own short segments. A segment that cannot be fitted even at the
+// minimum length (sparse samples: an orbit sampled hourly) is kept unsmoothed (its raw samples).
+// Robust rejection inside each fit: a sample whose normalised residual norm exceeds
+// `outlier_threshold` (residuals divided by the channel's noise sigma) is excluded and the
+// segment refitted (at most 4 passes); rejected samples are excluded everywhere.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/math/polynomial_fit.hpp"
+
+namespace vizir {
+
+struct SlidingOptions {
+  int degree = 7;
+  int overlap = 7;           ///< samples shared by consecutive segments (001)
+  double span_s = 120.0;     ///< nominal segment length
+  double fit_tolerance = 2.0;
+  double outlier_threshold = 8.0;
+  int minPoints() const { return std::max(2 * (degree + 1), 2 * overlap + 2); }
+};
+
+struct SlidingSegment {
+  size_t begin = 0, end = 0;  ///< samples [begin, end)
+  bool smoothed = false;      ///< false: the raw samples stand
+  PolynomialFit fit;
+  double rms_normalised = 0.0;
+};
+
+struct SlidingFit {
+  std::vector<SlidingSegment> segments;  ///< consecutive ones share `overlap` samples
+  std::vector<char> outlier;             ///< per sample
+};
+
+/// `local(b, e)` returns the (e - b) x m values of samples [b, e) in the coordinates to fit
+/// (for attitude, MRPs relative to the segment's reference); noise_sigma (m) scales residuals.
+SlidingFit slidingLeastSquares(const std::vector<double>& t_s,
+                               const std::function<Eigen::MatrixXd(size_t, size_t)>& local,
+                               const Eigen::VectorXd& noise_sigma, const SlidingOptions& options);
+
+/// Weight of the later segment for sample i inside the overlap [later.begin, earlier.end):
+/// a linear ramp (k + 1) / (overlap + 1).
+double overlapWeight(size_t i, const SlidingSegment& earlier, const SlidingSegment& later);
+
+/// Robust noise sigma of each column from 8th differences: 1.4826 MAD / sqrt(12870) (for white
+/// noise var(D^8 x) = C(16, 8) sigma^2 = 12870 sigma^2; a smooth signal's 8th difference is
+/// negligible when sampled densely, e.g. 2e-3 m for a LEO position every 60 s). Columns of y are
+/// the samples' values (n x m); returns m sigmas, 0 if n < 9.
+Eigen::VectorXd noiseSigmaFromDifferences(const Eigen::MatrixXd& y);
+
+}  // namespace vizir

@@ -1,0 +1,52 @@
+#include "core/telemetry/attitude_spline.hpp"
+
+#include <algorithm>
+
+#include "core/math/mrp.hpp"
+#include "core/util/errors.hpp"
+
+namespace vizir {
+
+Eigen::Vector3d rateBetween(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q1, double dt_s) {
+  // q1 = exp(-w dt / 2) (x) q0 (quaternion_kinematics.hpp), so w = -rotvec(q1 q0*) / dt.
+  Eigen::Quaterniond d = q1 * q0.conjugate();
+  if (d.w() < 0.0) d.coeffs() = -d.coeffs();
+  const Eigen::AngleAxisd aa(d);
+  return -aa.angle() * aa.axis() / dt_s;
+}
+
+AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
+                               const std::vector<AttitudeState>& samples) {
+  const size_t n = t_s.size();
+  if (n < 2 || samples.size() != n) throw InputError("attitude spline: need at least two samples");
+  std::vector<double> kt{t_s[0]};
+  std::vector<Eigen::Vector3d> ks{mrpFromQuat(samples[0].q_body_from_eci)};
+  Eigen::Vector3d d0 = mrpRate(ks[0], samples[0].w_body_eci_rad_s);
+  for (size_t k = 1; k < n; ++k) {
+    Eigen::Vector3d s = mrpFromQuat(samples[k].q_body_from_eci);
+    if (s.squaredNorm() > 0.0 && (mrpShadow(s) - ks.back()).norm() < (s - ks.back()).norm())
+      s = mrpShadow(s);  // continuity with the previous sample's set
+    kt.push_back(t_s[k]);
+    ks.push_back(s);
+    const bool last = k + 1 == n;
+    if (s.norm() > 1.0 || last) {
+      const Eigen::Vector3d& w = samples[k].w_body_eci_rad_s;
+      pieces_.emplace_back(kt, ks, d0, mrpRate(s, w));
+      if (last) break;
+      const Eigen::Vector3d sh = mrpShadow(s);
+      kt.assign(1, t_s[k]);
+      ks.assign(1, sh);
+      d0 = mrpRate(sh, w);
+    }
+  }
+}
+
+AttitudeState AttitudeSpline::at(double t_s) const {
+  auto it = std::lower_bound(pieces_.begin(), pieces_.end(), t_s,
+                             [](const CubicSpline3& p, double t) { return p.t1_s() < t; });
+  if (it == pieces_.end()) --it;
+  const Hermite3d h = it->at(t_s);
+  return AttitudeState{quatFromMrp(h.p), angularVelocityFromMrpRate(h.p, h.dp)};
+}
+
+}  // namespace vizir

@@ -1,0 +1,99 @@
+#include "core/telemetry/ccsds_kvn.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/util/errors.hpp"
+
+namespace vizir {
+namespace {
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+}  // namespace
+
+std::string upper(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
+  return s;
+}
+
+std::vector<KvnLine> readKvnLines(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the file");
+  std::vector<KvnLine> lines;
+  std::string raw;
+  for (int n = 1; std::getline(in, raw); ++n) {
+    KvnLine l;
+    l.number = n;
+    l.text = trim(raw);
+    if (l.text.empty()) continue;
+    const auto eq = l.text.find('=');
+    if (eq != std::string::npos && !startsWith(l.text, "COMMENT")) {
+      l.key = upper(trim(l.text.substr(0, eq)));
+      l.value = trim(l.text.substr(eq + 1));
+    }
+    lines.push_back(std::move(l));
+  }
+  return lines;
+}
+
+std::vector<std::string> splitWords(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> w;
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+void kvnError(const std::string& path, int line, const std::string& message) {
+  throw InputError(path + ":" + std::to_string(line) + ": " + message);
+}
+
+double kvnNumber(const std::string& path, int line, const std::string& word) {
+  const char* b = word.c_str();
+  char* e = nullptr;
+  const double x = std::strtod(b, &e);
+  if (e == b || *e != '\0') kvnError(path, line, "'" + word + "' is not a number");
+  return x;
+}
+
+FrameClass classifyFrame(const std::string& name) {
+  const std::string u = upper(name);
+  if (u == "EME2000" || u == "ICRF" || u == "GCRF" || u == "J2000") return FrameClass::Eci;
+  if (startsWith(u, "ITRF")) return FrameClass::Ecef;
+  for (const char* p : {"SC_BODY", "INSTRUMENT", "SENSOR", "STAR_TRACKER", "GYRO"})
+    if (startsWith(u, p)) return FrameClass::Body;
+  return FrameClass::Unsupported;
+}
+
+void checkVersion(const std::string& path, const KvnLine& l) {
+  const std::string v = l.value;
+  if (v != "1.0" && v != "2.0" && v != "3.0" && v != "1" && v != "2" && v != "3")
+    kvnError(path, l.number, l.key + " = " + v + ": unsupported version (1.0, 2.0 and 3.0 are)");
+}
+
+void checkCenter(const std::string& path, const KvnLine& l, const CcsdsReadOptions& o) {
+  if (upper(l.value) != "EARTH" && !o.allow_any_center)
+    kvnError(path, l.number, "CENTER_NAME = " + l.value +
+                                 ": unsupported centre body (only EARTH-centred states are replayed)");
+}
+
+TimeSystem checkTimeSystem(const std::string& path, const KvnLine& l) {
+  const auto ts = parseTimeSystem(l.value);
+  if (!ts)
+    kvnError(path, l.number, "TIME_SYSTEM = " + l.value + ": unsupported time system (UTC, TAI, TT, GPS)");
+  return *ts;
+}
+
+JulianDate2 kvnEpoch(const std::string& path, int line, const std::string& word, TimeSystem scale) {
+  const auto tai = parseEpochAsTai(word, scale);
+  if (!tai) kvnError(path, line, "'" + word + "' is not a valid epoch (YYYY-MM-DDThh:mm:ss.s)");
+  return *tai;
+}
+
+}  // namespace vizir

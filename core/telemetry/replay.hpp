@@ -1,0 +1,75 @@
+// Telemetry replay (issue 8; 001 "animation"): telemetry in, a continuous motion out that a
+// GUI or the CLI samples at any time t. Steps: clean (telemetry_clean.hpp) -> cut each block
+// into runs at gaps longer than max_gap_s -> smooth each run (telemetry_smoothing.hpp, with
+// smooth = true) -> interpolate: positions with velocities by the orbit-aware blend
+// (orbit_blend.hpp), positions alone by the C2 cubic spline, attitudes by the MRP spline
+// (attitude_spline.hpp). Immutable once built; at() is const and thread-safe.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/math/cubic_spline.hpp"
+#include "core/telemetry/attitude_spline.hpp"
+#include "core/telemetry/orbit_blend.hpp"
+#include "core/telemetry/telemetry.hpp"
+#include "core/telemetry/telemetry_clean.hpp"
+#include "core/telemetry/telemetry_smoothing.hpp"
+
+namespace vizir {
+
+struct ReplayOptions {
+  bool smooth = true;                ///< --smooth auto (001's sliding least squares) or none
+  std::optional<double> max_gap_s;   ///< default: 3 median sampling periods, per block
+  SmoothingOptions smoothing;
+  /// Earth's pole for J2 in ECI (default: the CIP at the epoch when it is known, else ECI Z).
+  std::optional<Eigen::Vector3d> pole_eci;
+};
+
+struct ReplaySample {
+  double t_s = 0.0;
+  bool has_position = false, has_attitude = false;  ///< false: the block is absent or in a gap
+  bool gap = false;  ///< t lies in a gap of a block that the telemetry has
+  StateEci eci;
+  AttitudeState attitude;
+};
+
+/// What the replay found per block.
+struct ReplayBlockSummary {
+  size_t samples = 0, outliers = 0, runs = 0;
+  double period_s = 0.0, max_gap_s = 0.0;
+  bool smoothed = false;
+};
+
+class TelemetryReplay {
+ public:
+  static TelemetryReplay build(const Telemetry& tm, const ReplayOptions& options = {});
+
+  ReplaySample at(double t_s) const;
+  double t0_s() const { return t0_; }
+  double t1_s() const { return t1_; }
+  const std::optional<JulianDate2>& epochUtc() const { return epoch_utc_; }
+  const std::vector<ReplayEvent>& events() const { return events_; }
+  const ReplayBlockSummary& positionSummary() const { return pos_summary_; }
+  const ReplayBlockSummary& attitudeSummary() const { return att_summary_; }
+
+ private:
+  struct PositionRun {
+    OrbitBlend blend;     ///< with velocities
+    CubicSpline3 spline;  ///< positions only
+    double t0 = 0.0, t1 = 0.0;
+  };
+  struct AttitudeRun {
+    AttitudeSpline spline;
+    double t0 = 0.0, t1 = 0.0;
+  };
+  std::optional<JulianDate2> epoch_utc_;
+  std::vector<PositionRun> pos_runs_;
+  std::vector<AttitudeRun> att_runs_;
+  bool has_pos_ = false, has_att_ = false;
+  double t0_ = 0.0, t1_ = 0.0;
+  std::vector<ReplayEvent> events_;
+  ReplayBlockSummary pos_summary_, att_summary_;
+};
+
+}  // namespace vizir

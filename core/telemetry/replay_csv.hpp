@@ -1,0 +1,19 @@
+// replay.csv (interfaces.md "Telemetry files"): t_s, time_utc, r_eci_*_m, v_eci_*_m_s,
+// q_body_from_eci_*, w_body_eci_*_rad_s, gap. A block absent at t (in a gap, or not in the
+// telemetry) leaves its fields empty; gap = 1 when t lies in a gap of a block the telemetry has.
+// time_utc is empty when the telemetry has relative times and no epoch.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/io/csv_writer.hpp"
+#include "core/telemetry/replay.hpp"
+#include "core/time/time_scales.hpp"
+
+namespace vizir {
+
+const std::vector<std::string>& replayCsvColumns();
+CsvRow replayCsvRow(const ReplaySample& s, const MissionClock* clock);
+
+}  // namespace vizir

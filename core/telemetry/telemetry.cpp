@@ -1,0 +1,20 @@
+#include "core/telemetry/telemetry.hpp"
+
+#include "core/telemetry/telemetry_time.hpp"
+
+namespace vizir {
+
+Telemetry mergeTelemetry(Telemetry a, const Telemetry& b) {
+  double shift = 0.0;
+  if (!a.epoch_utc) a.epoch_utc = b.epoch_utc;
+  else if (b.epoch_utc)
+    shift = secondsBetween(taiFromUtc(*a.epoch_utc), taiFromUtc(*b.epoch_utc));
+  for (TelemetrySample s : b.samples) {
+    s.t_s += shift;
+    a.samples.push_back(s);
+  }
+  a.source += " + " + b.source;
+  return a;
+}
+
+}  // namespace vizir

@@ -1,0 +1,40 @@
+// First replay step: the position and the attitude samples of a telemetry as two time series,
+// checked and reported (issue 8 item 4, "nothing silently"): samples with NaN or infinite values
+// are dropped; out-of-order times are sorted; a repeated time keeps its first sample (a
+// conflicting repeat is reported as such); a non-unit quaternion is normalised (a zero one
+// dropped); quaternion signs are made continuous (q and -q are the same attitude).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/frames/state.hpp"
+#include "core/telemetry/telemetry.hpp"
+
+namespace vizir {
+
+struct ReplayEvent {
+  double t_s = 0.0;
+  int line = 0;  ///< source line, 0 when not from one line
+  std::string message;
+};
+
+struct PositionSeries {
+  std::vector<double> t_s;
+  std::vector<StateEci> x;  ///< r, v (v zero when !velocity)
+  std::vector<int> line;
+  bool velocity = true;     ///< every sample has a velocity
+};
+
+struct AttitudeSeries {
+  std::vector<double> t_s;
+  std::vector<Eigen::Quaterniond> q_body_from_eci;
+  std::vector<int> line;
+};
+
+PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& events);
+AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& events);
+
+}  // namespace vizir

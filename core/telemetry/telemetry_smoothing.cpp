@@ -1,0 +1,167 @@
+#include "core/telemetry/telemetry_smoothing.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/earth/constants.hpp"
+#include "core/math/mrp.hpp"
+#include "core/math/sliding_least_squares.hpp"
+
+namespace vizir {
+namespace {
+
+std::vector<double> slice(const std::vector<double>& t, size_t b, size_t e) {
+  return std::vector<double>(t.begin() + static_cast<std::ptrdiff_t>(b),
+                             t.begin() + static_cast<std::ptrdiff_t>(e));
+}
+
+void reportOutliers(const SlidingFit& fit, const std::vector<double>& t, const std::vector<int>& line,
+                    size_t b, const std::vector<double>& distance, const char* what,
+                    std::vector<ReplayEvent>& events) {
+  for (size_t i = 0; i < fit.outlier.size(); ++i)
+    if (fit.outlier[i]) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s outlier rejected: %.6g %s from the smoothed value", what,
+                    distance[i], what[0] == 'p' ? "m" : "arcsec");
+      events.push_back({t[i], line[b + i], buf});
+    }
+}
+
+/// For each sample, the segments covering it and the later one's weight (overlaps).
+template <class Eval, class Blend>
+void blendSegments(const SlidingFit& fit, size_t n, Eval eval, Blend blend) {
+  for (size_t s = 0; s < fit.segments.size(); ++s) {
+    const SlidingSegment& seg = fit.segments[s];
+    const size_t from = s == 0 ? seg.begin : fit.segments[s - 1].end;
+    const size_t to = s + 1 < fit.segments.size() ? fit.segments[s + 1].begin : seg.end;
+    for (size_t i = from; i < to && i < n; ++i) eval(seg, i);
+    if (s + 1 < fit.segments.size()) {
+      const SlidingSegment& next = fit.segments[s + 1];
+      for (size_t i = next.begin; i < seg.end; ++i) blend(seg, next, i, overlapWeight(i, seg, next));
+    }
+  }
+}
+
+}  // namespace
+
+SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t e,
+                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events) {
+  SmoothedPositions out;
+  out.x.assign(series.x.begin() + static_cast<std::ptrdiff_t>(b),
+               series.x.begin() + static_cast<std::ptrdiff_t>(e));
+  const size_t n = e - b;
+  SlidingOptions so;
+  so.span_s = o.position_span_s;
+  if (n < static_cast<size_t>(so.minPoints())) return out;
+  const std::vector<double> t = slice(series.t_s, b, e);
+  const double period = (t.back() - t.front()) / double(n - 1);
+  const double r = out.x[n / 2].r_m.norm();
+  if (std::sqrt(kEarthMu_m3_s2 / (r * r * r)) * period > 0.2) return out;  // too sparse
+  const int m = series.velocity ? 6 : 3;
+  Eigen::MatrixXd all(static_cast<Eigen::Index>(n), m);
+  for (size_t i = 0; i < n; ++i) {
+    all.row(static_cast<Eigen::Index>(i)).head<3>() = out.x[i].r_m.transpose();
+    if (m == 6) all.row(static_cast<Eigen::Index>(i)).tail<3>() = out.x[i].v_m_s.transpose();
+  }
+  Eigen::VectorXd sigma = noiseSigmaFromDifferences(all);
+  for (int j = 0; j < m; ++j) sigma(j) = std::max(sigma(j), j < 3 ? 1e-3 : 1e-6);
+  const SlidingFit fit = slidingLeastSquares(
+      t, [&](size_t sb, size_t se) { return Eigen::MatrixXd(all.middleRows(static_cast<Eigen::Index>(sb), static_cast<Eigen::Index>(se - sb))); },
+      sigma, so);
+  std::vector<StateEci> raw = out.x;
+  auto state = [&](const SlidingSegment& seg, size_t i) {
+    if (!seg.smoothed) return raw[i];
+    const Eigen::VectorXd p = seg.fit.value(t[i]), d = seg.fit.derivative(t[i]);
+    StateEci s;
+    s.r_m = p.head<3>();
+    s.v_m_s = m == 6 ? Eigen::Vector3d(p.tail<3>()) : Eigen::Vector3d(d.head<3>());
+    return s;
+  };
+  blendSegments(
+      fit, n, [&](const SlidingSegment& seg, size_t i) { out.x[i] = state(seg, i); },
+      [&](const SlidingSegment& a, const SlidingSegment& c, size_t i, double w) {
+        const StateEci sa = state(a, i), sc = state(c, i);
+        out.x[i].r_m = (1.0 - w) * sa.r_m + w * sc.r_m;
+        out.x[i].v_m_s = (1.0 - w) * sa.v_m_s + w * sc.v_m_s;
+      });
+  for (const SlidingSegment& seg : fit.segments) out.smoothed |= seg.smoothed;
+  std::vector<double> dist(n);
+  for (size_t i = 0; i < n; ++i) dist[i] = (raw[i].r_m - out.x[i].r_m).norm();
+  reportOutliers(fit, t, series.line, b, dist, "position", events);
+  return out;
+}
+
+SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t e,
+                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events) {
+  SmoothedAttitudes out;
+  const size_t n = e - b;
+  const std::vector<double> t = slice(series.t_s, b, e);
+  std::vector<Eigen::Quaterniond> q(series.q_body_from_eci.begin() + static_cast<std::ptrdiff_t>(b),
+                                    series.q_body_from_eci.begin() + static_cast<std::ptrdiff_t>(e));
+  // Unsmoothed rates: central differences (one-sided at the ends).
+  out.x.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    out.x[i].q_body_from_eci = q[i];
+    if (n >= 2) {
+      const size_t i0 = i == 0 ? 0 : i - 1, i1 = i + 1 == n ? n - 1 : i + 1;
+      out.x[i].w_body_eci_rad_s = rateBetween(q[i0], q[i1], t[i1] - t[i0]);
+    }
+  }
+  SlidingOptions so;
+  so.span_s = o.attitude_span_s;
+  if (n < static_cast<size_t>(so.minPoints())) return out;
+  // Noise: 8th differences of the MRP relative to the run's middle sample, per 9-sample window
+  // relative to its own first sample (stays valid through large rotations).
+  Eigen::MatrixXd win(9, 3);
+  std::vector<double> est;
+  for (size_t i = 0; i + 9 <= n; i += 9) {
+    for (size_t k = 0; k < 9; ++k)
+      win.row(static_cast<Eigen::Index>(k)) = mrpFromQuat(q[i + k] * q[i].conjugate()).transpose();
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(3);
+    static const double c[9] = {1, -8, 28, -56, 70, -56, 28, -8, 1};
+    for (size_t k = 0; k < 9; ++k) d += c[k] * win.row(static_cast<Eigen::Index>(k)).transpose();
+    est.push_back(d.norm() / std::sqrt(3.0 * 12870.0));
+  }
+  std::nth_element(est.begin(), est.begin() + static_cast<std::ptrdiff_t>(est.size() / 2), est.end());
+  // median of |D^8| over 3 components: rms-like, scaled to one component's sigma (chi_3 median 1.538 / sqrt 3)
+  const double s_est = est[est.size() / 2] * std::sqrt(3.0) / 1.538;
+  const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(3, std::max(s_est, 1e-9));
+  auto ref = [&](const SlidingSegment& seg) { return q[(seg.begin + seg.end) / 2]; };
+  const SlidingFit fit = slidingLeastSquares(
+      t,
+      [&](size_t sb, size_t se) {
+        const Eigen::Quaterniond r = q[(sb + se) / 2];
+        Eigen::MatrixXd y(static_cast<Eigen::Index>(se - sb), 3);
+        for (size_t i = sb; i < se; ++i)
+          y.row(static_cast<Eigen::Index>(i - sb)) = mrpFromQuat(q[i] * r.conjugate()).transpose();
+        return y;
+      },
+      sigma, so);
+  const std::vector<AttitudeState> raw = out.x;
+  auto state = [&](const SlidingSegment& seg, size_t i) {
+    if (!seg.smoothed) return raw[i];
+    const Eigen::Vector3d s = seg.fit.value(t[i]), sd = seg.fit.derivative(t[i]);
+    AttitudeState a;
+    a.q_body_from_eci = quatFromMrp(s) * ref(seg);
+    a.w_body_eci_rad_s = angularVelocityFromMrpRate(s, sd);
+    return a;
+  };
+  blendSegments(
+      fit, n, [&](const SlidingSegment& seg, size_t i) { out.x[i] = state(seg, i); },
+      [&](const SlidingSegment& a, const SlidingSegment& c, size_t i, double w) {
+        const AttitudeState sa = state(a, i);
+        AttitudeState sc = state(c, i);
+        if (sa.q_body_from_eci.coeffs().dot(sc.q_body_from_eci.coeffs()) < 0.0)
+          sc.q_body_from_eci.coeffs() = -sc.q_body_from_eci.coeffs();
+        out.x[i].q_body_from_eci = sa.q_body_from_eci.slerp(w, sc.q_body_from_eci);
+        out.x[i].w_body_eci_rad_s = (1.0 - w) * sa.w_body_eci_rad_s + w * sc.w_body_eci_rad_s;
+      });
+  for (const SlidingSegment& seg : fit.segments) out.smoothed |= seg.smoothed;
+  std::vector<double> dist(n);
+  for (size_t i = 0; i < n; ++i)
+    dist[i] = q[i].angularDistance(out.x[i].q_body_from_eci) * 206264.80624709636;
+  reportOutliers(fit, t, series.line, b, dist, "attitude", events);
+  return out;
+}
+
+}  // namespace vizir

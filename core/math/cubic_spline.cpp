@@ -25,6 +25,26 @@ std::vector<Eigen::Vector3d> solveTridiagonal(const std::vector<double>& sub,
   return rhs;
 }
 
+Eigen::Vector3d endSlope(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& p,
+                         bool front) {
+  const size_t n = t.size(), m = std::min<size_t>(5, n);
+  const size_t b = front ? 0 : n - m;
+  const double x = front ? t.front() : t.back();
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  for (size_t i = b; i < b + m; ++i) {  // derivative of the Lagrange basis L_i at x
+    double li = 0.0;
+    for (size_t j = b; j < b + m; ++j) {
+      if (j == i) continue;
+      double term = 1.0 / (t[i] - t[j]);
+      for (size_t k = b; k < b + m; ++k)
+        if (k != i && k != j) term *= (x - t[k]) / (t[i] - t[k]);
+      li += term;
+    }
+    d += li * p[i];
+  }
+  return d;
+}
+
 CubicSpline3::CubicSpline3(std::vector<double> t_s, std::vector<Eigen::Vector3d> p,
                            const Eigen::Vector3d& d0, const Eigen::Vector3d& dn)
     : t_(std::move(t_s)), p_(std::move(p)) {

@@ -26,6 +26,11 @@ std::vector<Eigen::Vector3d> solveTridiagonal(const std::vector<double>& sub,
                                               const std::vector<double>& sup,
                                               std::vector<Eigen::Vector3d> rhs);
 
+/// Derivative at t[0] (front) or t[n-1] of the polynomial through the first (or last) 5 points
+/// (fewer if there are fewer): an O(h^4) end slope for clamping when the data carry no derivative.
+Eigen::Vector3d endSlope(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& p,
+                         bool front);
+
 class CubicSpline3 {
  public:
   CubicSpline3() = default;

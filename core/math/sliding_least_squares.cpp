@@ -25,7 +25,10 @@ SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, 
   SlidingSegment seg;
   seg.begin = b;
   seg.end = b + n;
-  for (int pass = 0; pass < 4; ++pass) {
+  // One sample rejected per pass, the worst (an outlier also pulls the fit towards it, so its
+  // neighbours' residuals are inflated until it is gone); refit after each.
+  const int max_passes = 1 + static_cast<int>(n / 8);
+  for (int pass = 0; pass < max_passes; ++pass) {
     seg.fit = fitPolynomial(t, y, use, o.degree);
     double worst = 0.0, sum2 = 0.0;
     size_t worst_i = n, used = 0;
@@ -40,14 +43,8 @@ SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, 
     }
     const double dof = std::max(1.0, double(used) - double(o.degree + 1)) * double(y.cols());
     seg.rms_normalised = std::sqrt(sum2 / dof);
-    if (worst_i == n || worst <= o.outlier_threshold) break;
-    // Reject every sample beyond the threshold at once (several outliers in one segment).
-    for (size_t i = 0; i < n; ++i) {
-      if (!use[i]) continue;
-      const Eigen::VectorXd r =
-          (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
-      if (r.norm() > o.outlier_threshold) use[i] = 0;
-    }
+    if (worst_i == n || worst <= o.outlier_threshold || used <= static_cast<size_t>(o.degree) + 2) break;
+    use[worst_i] = 0;
   }
   seg.smoothed = seg.rms_normalised <= o.fit_tolerance;
   if (seg.smoothed)

@@ -9,7 +9,7 @@
 // minimum length (sparse samples: an orbit sampled hourly) is kept unsmoothed (its raw samples).
 // Robust rejection inside each fit: a sample whose normalised residual norm exceeds
 // `outlier_threshold` (residuals divided by the channel's noise sigma) is excluded and the
-// segment refitted (at most 4 passes); rejected samples are excluded everywhere.
+// segment refitted, the worst one first, one per pass; rejected samples are excluded everywhere.
 #pragma once
 
 #include <functional>

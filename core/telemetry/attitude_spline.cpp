@@ -16,12 +16,15 @@ Eigen::Vector3d rateBetween(const Eigen::Quaterniond& q0, const Eigen::Quaternio
 }
 
 AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
-                               const std::vector<AttitudeState>& samples) {
+                               const std::vector<AttitudeState>& samples, bool rates_known) {
   const size_t n = t_s.size();
   if (n < 2 || samples.size() != n) throw InputError("attitude spline: need at least two samples");
   std::vector<double> kt{t_s[0]};
   std::vector<Eigen::Vector3d> ks{mrpFromQuat(samples[0].q_body_from_eci)};
+  // Slope at the piece's start: from w, or from the first knots of the piece (set when its
+  // second knot is known, see below).
   Eigen::Vector3d d0 = mrpRate(ks[0], samples[0].w_body_eci_rad_s);
+  bool d0_from_data = !rates_known;
   for (size_t k = 1; k < n; ++k) {
     Eigen::Vector3d s = mrpFromQuat(samples[k].q_body_from_eci);
     if (s.squaredNorm() > 0.0 && (mrpShadow(s) - ks.back()).norm() < (s - ks.back()).norm())
@@ -30,13 +33,16 @@ AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
     ks.push_back(s);
     const bool last = k + 1 == n;
     if (s.norm() > 1.0 || last) {
-      const Eigen::Vector3d& w = samples[k].w_body_eci_rad_s;
-      pieces_.emplace_back(kt, ks, d0, mrpRate(s, w));
+      const Eigen::Vector3d dn = rates_known ? mrpRate(s, samples[k].w_body_eci_rad_s) : endSlope(kt, ks, false);
+      if (d0_from_data) d0 = endSlope(kt, ks, true);
+      pieces_.emplace_back(kt, ks, d0, dn);
       if (last) break;
+      const Eigen::Vector3d w = angularVelocityFromMrpRate(s, dn);  // the same rate on both sides
       const Eigen::Vector3d sh = mrpShadow(s);
       kt.assign(1, t_s[k]);
       ks.assign(1, sh);
       d0 = mrpRate(sh, w);
+      d0_from_data = false;
     }
   }
 }

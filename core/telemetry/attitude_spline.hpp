@@ -23,9 +23,11 @@ struct AttitudeState {
 class AttitudeSpline {
  public:
   AttitudeSpline() = default;
-  /// Times strictly increasing (at least two); w at every sample (the end ones clamp the
-  /// spline, the others serve at shadow-set switches).
-  AttitudeSpline(const std::vector<double>& t_s, const std::vector<AttitudeState>& samples);
+  /// Times strictly increasing (at least two). With `rates_known`, w at the samples clamps the
+  /// ends and the shadow-set switches; without, the slopes there come from the MRP samples
+  /// (quartic through 5 knots, core/math/cubic_spline.hpp endSlope).
+  AttitudeSpline(const std::vector<double>& t_s, const std::vector<AttitudeState>& samples,
+                 bool rates_known = true);
   AttitudeState at(double t_s) const;  ///< clamped to the span
   double t0_s() const { return pieces_.front().t0_s(); }
   double t1_s() const { return pieces_.back().t1_s(); }

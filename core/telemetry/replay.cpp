@@ -87,11 +87,9 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
       } else {
         std::vector<Eigen::Vector3d> r;
         for (const StateEci& x : sm.x) r.push_back(x.r_m);
-        const size_t n = r.size();
         // Clamped ends: the smoothing's derivative, else one-sided differences.
-        Eigen::Vector3d d0 = sm.smoothed ? sm.x.front().v_m_s : Eigen::Vector3d((r[1] - r[0]) / (t[1] - t[0]));
-        Eigen::Vector3d dn = sm.smoothed ? sm.x.back().v_m_s
-                                         : Eigen::Vector3d((r[n - 1] - r[n - 2]) / (t[n - 1] - t[n - 2]));
+        const Eigen::Vector3d d0 = sm.smoothed ? sm.x.front().v_m_s : endSlope(t, r, true);
+        const Eigen::Vector3d dn = sm.smoothed ? sm.x.back().v_m_s : endSlope(t, r, false);
         run.spline = CubicSpline3(t, r, d0, dn);
       }
       rp.pos_runs_.push_back(std::move(run));
@@ -125,7 +123,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
       AttitudeRun run;
       run.t0 = t.front();
       run.t1 = t.back();
-      run.spline = AttitudeSpline(t, sm.x);
+      run.spline = AttitudeSpline(t, sm.x, sm.smoothed);
       rp.att_runs_.push_back(std::move(run));
     }
     for (size_t i = before; i < rp.events_.size(); ++i)

@@ -17,6 +17,7 @@ Telemetry synthesizeTelemetry(const std::function<TruthSample(double)>& truth,
   tm.epoch_utc = epoch_utc;
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> n01(0.0, 1.0);
+  std::mt19937_64 flip_rng(o.seed ^ 0x9e3779b97f4a7c15ULL);  // flips leave the noise unchanged
   std::bernoulli_distribution coin(0.5);
   auto gauss3 = [&](double s) { return Eigen::Vector3d(s * n01(rng), s * n01(rng), s * n01(rng)); };
   const double arcsec = 3.14159265358979323846 / (180.0 * 3600.0);
@@ -39,7 +40,7 @@ Telemetry synthesizeTelemetry(const std::function<TruthSample(double)>& truth,
                                             : Eigen::Quaterniond::Identity();
       s.has_attitude = true;
       s.q_body_from_eci = (dq * *x.q_body_from_eci).normalized();
-      if (o.random_sign_flips && coin(rng)) s.q_body_from_eci.coeffs() = -s.q_body_from_eci.coeffs();
+      if (o.random_sign_flips && coin(flip_rng)) s.q_body_from_eci.coeffs() = -s.q_body_from_eci.coeffs();
     }
     if (s.has_position || s.has_attitude) tm.samples.push_back(s);
   }

@@ -1,0 +1,205 @@
+// CCSDS OEM / AEM readers on the Orekit test files (tests/data/ccsds, Apache-2.0, SOURCE.md),
+// time systems, frames, refusals with line numbers, and our writers' round trips.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "core/frames/earth_rotation.hpp"
+#include "core/frames/eci_ecef.hpp"
+#include "core/telemetry/aem.hpp"
+#include "core/telemetry/oem.hpp"
+#include "core/telemetry/telemetry_csv.hpp"
+#include "core/time/time_scales.hpp"
+#include "core/util/errors.hpp"
+
+namespace vizir {
+namespace {
+
+std::string data(const std::string& name) { return std::string(VIZIR_SOURCE_DIR) + "/tests/data/ccsds/" + name; }
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string tempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CcsdsOem, IssFileLoadsWithItsEpochsAndStates) {
+  const Telemetry tm = readOem(data("ISS.resampled.truncated.txt"));
+  ASSERT_EQ(tm.samples.size(), 25u);
+  ASSERT_TRUE(tm.epoch_utc);
+  EXPECT_EQ(formatUtcIso8601(*tm.epoch_utc), "2022-01-17T12:00:00.000000Z");
+  EXPECT_NEAR(tm.samples.front().t_s, 0.0, 1e-6);
+  EXPECT_NEAR(tm.samples.back().t_s, 86400.0, 1e-6);  // 2022-01-18T12:00:00, no leap second
+  // First line: 545.284043961596 4217.457419990610 5288.809933277320 -7.63639664838008 ...
+  EXPECT_DOUBLE_EQ(tm.samples.front().r_eci_m.x(), 545284.043961596);
+  EXPECT_DOUBLE_EQ(tm.samples.front().r_eci_m.z(), 5288809.933277320);
+  EXPECT_DOUBLE_EQ(tm.samples.front().v_eci_m_s.x(), -7636.39664838008);
+  // Last line: -686.092044989599 -4188.202787453680 -5317.900983066790 7.60432652821943 ...
+  EXPECT_DOUBLE_EQ(tm.samples.back().r_eci_m.y(), -4188202.787453680);
+  EXPECT_DOUBLE_EQ(tm.samples.back().v_eci_m_s.x(), 7604.32652821943);
+  EXPECT_EQ(tm.samples.front().line, 40);
+}
+
+TEST(CcsdsOem, OrekitGcrfFileLoads) {
+  const Telemetry tm = readOem(data("OEMExample5.txt"));
+  ASSERT_EQ(tm.samples.size(), 49u);
+  EXPECT_NEAR(tm.samples[1].t_s, 1800.0, 1e-6);
+}
+
+TEST(Ccsds, MarsCentredFilesAreRefusedAtTheirCentreLine) {
+  EXPECT_NE(errorOf([] { readOem(data("OEMExample1.txt")); }).find("OEMExample1.txt:10: CENTER_NAME = MARS BARYCENTER"), std::string::npos);
+  EXPECT_NE(errorOf([] { readOem(data("OEM-ephemeris-number-format-error.txt")); }).find(":9: CENTER_NAME"), std::string::npos);
+  for (const char* f : {"AEMExample01.txt", "AEMExample02.txt", "AEMExample10.txt", "AEM-wrong-keyword.txt"})
+    EXPECT_NE(errorOf([&] { readAem(data(f)); }).find(std::string(f) + ":11: CENTER_NAME"), std::string::npos) << f;
+}
+
+TEST(Ccsds, BrokenFilesNameTheirLine) {
+  CcsdsReadOptions o;
+  o.allow_any_center = true;  // read past the centre to reach the deliberate errors
+  EXPECT_NE(errorOf([&] { readOem(data("OEM-ephemeris-number-format-error.txt"), o); })
+                .find(":44: 'this-is-not-a-number' is not a number"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readAem(data("AEM-wrong-keyword.txt"), o); })
+                .find(":24: WRONG_KEYWORD: unknown AEM metadata keyword"), std::string::npos);
+  // The valid Mars files load when allowed: every block, all lines.
+  EXPECT_EQ(readOem(data("OEMExample1.txt"), o).samples.size(), 13u);
+  EXPECT_EQ(readAem(data("AEMExample01.txt"), o).samples.size(), 8u);
+  EXPECT_EQ(readAem(data("AEMExample02.txt"), o).samples.size(), 4u);
+  EXPECT_EQ(readAem(data("AEMExample10.txt"), o).samples.size(), 8u);
+}
+
+TEST(CcsdsAem, QuaternionOrderAndDirectionFromTheMetadata) {
+  // AEMExample04: EARTH, EME2000 -> SC_BODY_1, A2B, QUATERNION_TYPE FIRST, QUATERNION/DERIVATIVE.
+  const Telemetry tm = readAem(data("AEMExample04.txt"));
+  ASSERT_EQ(tm.samples.size(), 13u);
+  EXPECT_NEAR(tm.samples[12].t_s, 6.0, 1e-6);
+  const Eigen::Quaterniond& q = tm.samples[0].q_body_from_eci;  // conj(Q): A2B (aem.hpp)
+  EXPECT_DOUBLE_EQ(q.w(), 0.488615);
+  EXPECT_DOUBLE_EQ(q.x(), 0.402157);
+  EXPECT_DOUBLE_EQ(q.z(), -0.511111);
+  // AEMExample01 has QUATERNION_TYPE LAST: "0.56748 0.03146 0.45689 0.68427" -> w = 0.68427.
+  CcsdsReadOptions o;
+  o.allow_any_center = true;
+  const Telemetry mars = readAem(data("AEMExample01.txt"), o);
+  EXPECT_DOUBLE_EQ(mars.samples[0].q_body_from_eci.w(), 0.68427);
+  EXPECT_DOUBLE_EQ(mars.samples[0].q_body_from_eci.x(), -0.56748);
+  // B2A gives the conjugate, i.e. Q itself.
+  std::ifstream in(data("AEMExample04.txt"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("= A2B"), 5, "= B2A");
+  const Telemetry b2a = readAem(tempFile("b2a.aem", text));
+  EXPECT_DOUBLE_EQ(b2a.samples[0].q_body_from_eci.x(), -0.402157);
+}
+
+std::string oneLineOem(const std::string& frame, const std::string& scale, const std::string& epoch) {
+  return "CCSDS_OEM_VERS = 2.0\nCREATION_DATE = 2022-01-01T00:00:00\nORIGINATOR = TEST\nMETA_START\n"
+         "OBJECT_NAME = X\nOBJECT_ID = X\nCENTER_NAME = EARTH\nREF_FRAME = " + frame +
+         "\nTIME_SYSTEM = " + scale + "\nSTART_TIME = " + epoch + "\nSTOP_TIME = " + epoch +
+         "\nMETA_STOP\n" + epoch + " 7000 0 0 0 7.5 0\n";
+}
+
+TEST(CcsdsOem, TimeSystemsUtcTaiTtGps) {
+  CcsdsReadOptions o;
+  o.epoch_utc = *utcToJulianDate(*parseUtcIso8601("2022-01-17T12:00:00"));
+  // TAI - UTC = 37 s in 2022; TT = TAI + 32.184 s; GPS = TAI - 19 s.
+  const auto t = [&](const std::string& scale, const std::string& epoch) {
+    return readOem(tempFile("ts.oem", oneLineOem("EME2000", scale, epoch)), o).samples[0].t_s;
+  };
+  EXPECT_NEAR(t("UTC", "2022-01-17T12:00:00.000"), 0.0, 1e-6);
+  EXPECT_NEAR(t("TAI", "2022-01-17T12:00:37.000"), 0.0, 1e-6);
+  EXPECT_NEAR(t("TT", "2022-01-17T12:01:09.184"), 0.0, 1e-6);
+  EXPECT_NEAR(t("GPS", "2022-01-17T12:00:18.000"), 0.0, 1e-6);
+  EXPECT_NE(errorOf([&] { t("TDB", "2022-01-17T12:00:00"); }).find(":9: TIME_SYSTEM = TDB: unsupported time system"), std::string::npos);
+}
+
+TEST(CcsdsOem, FramesEciItrfAndRefusals) {
+  CcsdsReadOptions o;
+  o.epoch_utc = *utcToJulianDate(*parseUtcIso8601("2022-01-17T12:00:00"));
+  for (const char* f : {"EME2000", "ICRF", "GCRF", "J2000"})
+    EXPECT_DOUBLE_EQ(readOem(tempFile("f.oem", oneLineOem(f, "UTC", "2022-01-17T12:00:10")), o).samples[0].r_eci_m.x(), 7e6);
+  // ITRF: rotated into ECI with the Earth's rotation at that instant, velocity transported.
+  const TelemetrySample s = readOem(tempFile("f.oem", oneLineOem("ITRF2014", "UTC", "2022-01-17T12:00:10")), o).samples[0];
+  const EarthRotation earth(*o.epoch_utc);
+  const StateEci e = ecefToEci(StateEcef{Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(0, 7500, 0), Eigen::Vector3d::Zero()}, earth, 10.0);
+  EXPECT_LT((s.r_eci_m - e.r_m).norm(), 1e-6);
+  EXPECT_LT((s.v_eci_m_s - e.v_m_s).norm(), 1e-9);
+  EXPECT_NE(errorOf([&] { readOem(tempFile("f.oem", oneLineOem("TOD", "UTC", "2022-01-17T12:00:10")), o); })
+                .find(":8: REF_FRAME = TOD: unsupported frame"), std::string::npos);
+}
+
+TEST(CcsdsAem, UnsupportedAttitudeTypeNamesLineAndKeyword) {
+  std::ifstream in(data("AEMExample04.txt"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("QUATERNION/DERIVATIVE"), 21, "EULER_ANGLE");
+  EXPECT_NE(errorOf([&] { readAem(tempFile("eul.aem", text)); }).find(":17: ATTITUDE_TYPE = EULER_ANGLE: unsupported attitude type"),
+            std::string::npos);
+}
+
+TEST(CcsdsWriters, OemAndAemReadBackIdentically) {
+  const JulianDate2 epoch = *utcToJulianDate(*parseUtcIso8601("2026-03-20T10:00:00Z"));
+  std::vector<OemState> states;
+  std::vector<AemAttitude> att;
+  for (int k = 0; k < 20; ++k) {
+    const double t = 535.0 + 0.37 * k;
+    StateEci s;
+    s.r_m = Eigen::Vector3d(6.9e6 + 1.234567891 * k, -1.1e6 * std::sin(k), 3e5 / (k + 1.0));
+    s.v_m_s = Eigen::Vector3d(-7512.3456789 + k, 0.123456789 * k, 1e3 * std::cos(k));
+    states.push_back({t, s});
+    att.push_back({t, Eigen::Quaterniond(1.0, 0.1 * k, -0.3, 0.05 * k * k).normalized()});
+  }
+  CcsdsReadOptions o;
+  o.epoch_utc = epoch;
+  const Telemetry oem = readOem(tempFile("rt.oem", oemText(states, epoch, "VIZIR")), o);
+  const Telemetry aem = readAem(tempFile("rt.aem", aemText({att}, epoch, "VIZIR", "SC_BODY_1", "test")), o);
+  ASSERT_EQ(oem.samples.size(), states.size());
+  ASSERT_EQ(aem.samples.size(), att.size());
+  for (size_t k = 0; k < states.size(); ++k) {
+    EXPECT_NEAR(oem.samples[k].t_s, states[k].t_s, 1e-6);  // ns text, JD2 resolution ~0.2 us
+    EXPECT_LT((oem.samples[k].r_eci_m - states[k].state.r_m).norm(), 1e-8);
+    EXPECT_LT((oem.samples[k].v_eci_m_s - states[k].state.v_m_s).norm(), 1e-11);
+    EXPECT_NEAR(aem.samples[k].t_s, att[k].t_s, 1e-6);
+    EXPECT_EQ(aem.samples[k].q_body_from_eci.coeffs(), att[k].q_frame_from_eci.coeffs());
+  }
+}
+
+TEST(TelemetryCsv, RoundTripAndErrors) {
+  Telemetry tm;
+  tm.epoch_utc = *utcToJulianDate(*parseUtcIso8601("2026-03-20T10:00:00Z"));
+  for (int k = 0; k < 5; ++k) {
+    TelemetrySample s;
+    s.t_s = 0.1 * k + 1.0 / 3.0;
+    s.has_position = s.has_velocity = k != 2;
+    s.r_eci_m = Eigen::Vector3d(7e6 / 3.0, k, -k);
+    s.v_eci_m_s = Eigen::Vector3d(1.0 / 7.0, 2, 3);
+    s.has_attitude = k != 3;
+    s.q_body_from_eci = Eigen::Quaterniond(0.5, -0.5, 0.5, 0.1 * k).normalized();
+    tm.samples.push_back(s);
+  }
+  const Telemetry back = readTelemetryCsv(tempFile("rt.csv", telemetryCsvText(tm)), tm.epoch_utc);
+  ASSERT_EQ(back.samples.size(), 5u);
+  for (size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(back.samples[k].t_s, tm.samples[k].t_s);
+    EXPECT_EQ(back.samples[k].has_position, tm.samples[k].has_position);
+    EXPECT_EQ(back.samples[k].has_attitude, tm.samples[k].has_attitude);
+    if (tm.samples[k].has_position) {
+      EXPECT_EQ(back.samples[k].r_eci_m, tm.samples[k].r_eci_m);
+    }
+    if (tm.samples[k].has_attitude) {
+      EXPECT_EQ(back.samples[k].q_body_from_eci.coeffs(), tm.samples[k].q_body_from_eci.coeffs());
+    }
+  }
+  EXPECT_NE(errorOf([] { readTelemetryCsv(tempFile("bad.csv", "t_s,r_eci_x_m,r_eci_y_m,r_eci_z_m\n0,1,2,3\n1,1,x2,3\n")); })
+                .find("bad.csv:3: column r_eci_y_m: 'x2' is not a number"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vizir

@@ -1,0 +1,214 @@
+// Replay on synthetic telemetry with a known truth (Kepler orbit, Earth-pointing attitude with a
+// roll oscillation): smoothing reduces noise, outliers are rejected without leaking, gaps stay
+// gaps, sign flips, duplicates and disorder change nothing; interpolation errors; orbit-aware
+// replay of hourly ISS samples. The measured figures are printed (README "Telemetry replay").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/earth/constants.hpp"
+#include "core/frames/orbital_frame.hpp"
+#include "core/orbit/kepler_ephemeris.hpp"
+#include "core/orbit/keplerian_elements.hpp"
+#include "core/telemetry/oem.hpp"
+#include "core/telemetry/replay.hpp"
+#include "core/telemetry/synthesizer.hpp"
+
+namespace vizir {
+namespace {
+
+constexpr double kArcsec = kPi / (180.0 * 3600.0);
+
+struct Truth {
+  KeplerEphemeris orbit{stateFromElements(KeplerianElements{6978137.0, 0.001, 97.8 * kDegToRad, 1.0, 0.5, 0.2}, kEarthMu_m3_s2), 0.0, kEarthMu_m3_s2};
+  StateEci state(double t) const { return orbit.stateAt(t); }
+  Eigen::Quaterniond q(double t) const {
+    const StateEci s = state(t);
+    const Eigen::Quaterniond q_orb(R_orbital_from_frame(s.r_m, s.v_m_s));
+    return Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * std::sin(0.02 * t), Eigen::Vector3d::UnitX())) * q_orb;
+  }
+  TruthSample operator()(double t) const {
+    const StateEci s = state(t);
+    return TruthSample{std::make_pair(s.r_m, s.v_m_s), q(t)};
+  }
+};
+
+Telemetry synth(double period, double noise_m, double noise_arcsec, unsigned seed = 7,
+                bool flips = false, std::vector<std::pair<double, double>> gaps = {}) {
+  SynthOptions o;
+  o.t0_s = 0.0;
+  o.t1_s = 1200.0;
+  o.period_s = period;
+  o.noise_position_m = noise_m;
+  o.noise_velocity_m_s = noise_m / 100.0;
+  o.noise_attitude_arcsec = noise_arcsec;
+  o.seed = seed;
+  o.random_sign_flips = flips;
+  o.gaps_s = std::move(gaps);
+  return synthesizeTelemetry(Truth{}, o, std::nullopt);
+}
+
+struct Errors {
+  double pos_rms_m = 0, att_rms_arcsec = 0, pos_max_m = 0, att_max_arcsec = 0;
+};
+
+Errors errors(const TelemetryReplay& rp, double t0, double t1, double step) {
+  const Truth truth;
+  Errors e;
+  int n = 0;
+  for (double t = t0; t <= t1; t += step, ++n) {
+    const ReplaySample s = rp.at(t);
+    const double dp = (s.eci.r_m - truth.state(t).r_m).norm();
+    const double da = s.attitude.q_body_from_eci.angularDistance(truth.q(t)) / kArcsec;
+    e.pos_rms_m += dp * dp;
+    e.att_rms_arcsec += da * da;
+    e.pos_max_m = std::max(e.pos_max_m, dp);
+    e.att_max_arcsec = std::max(e.att_max_arcsec, da);
+  }
+  e.pos_rms_m = std::sqrt(e.pos_rms_m / n);
+  e.att_rms_arcsec = std::sqrt(e.att_rms_arcsec / n);
+  return e;
+}
+
+TEST(TelemetryReplay, SmoothingReducesNoiseNotJustInterpolates) {
+  const Telemetry tm = synth(1.0, 5.0, 10.0);
+  ReplayOptions raw;
+  raw.smooth = false;
+  const Errors e_raw = errors(TelemetryReplay::build(tm, raw), 0.0, 1200.0, 0.5);
+  const TelemetryReplay rp = TelemetryReplay::build(tm);
+  const Errors e = errors(rp, 0.0, 1200.0, 0.5);
+  std::printf("[ figures ] 1 Hz, 5 m / 10 arcsec noise: position RMS %.3f m raw -> %.3f m smoothed (x%.1f), "
+              "attitude RMS %.3f -> %.3f arcsec (x%.1f)\n",
+              e_raw.pos_rms_m, e.pos_rms_m, e_raw.pos_rms_m / e.pos_rms_m, e_raw.att_rms_arcsec,
+              e.att_rms_arcsec, e_raw.att_rms_arcsec / e.att_rms_arcsec);
+  EXPECT_TRUE(rp.positionSummary().smoothed);
+  EXPECT_TRUE(rp.attitudeSummary().smoothed);
+  EXPECT_GT(e_raw.pos_rms_m / e.pos_rms_m, 4.0);
+  EXPECT_GT(e_raw.att_rms_arcsec / e.att_rms_arcsec, 2.5);
+  EXPECT_EQ(rp.positionSummary().outliers + rp.attitudeSummary().outliers, 0u);  // none injected
+}
+
+TEST(TelemetryReplay, OutlierIsRejectedReportedAndDoesNotLeak) {
+  Telemetry tm = synth(1.0, 5.0, 10.0);
+  tm.samples[600].r_eci_m += Eigen::Vector3d(2000.0, -1000.0, 500.0);  // a 2.3 km GNSS jump
+  tm.samples[300].q_body_from_eci =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * kDegToRad, Eigen::Vector3d::UnitY())) * tm.samples[300].q_body_from_eci;
+  const TelemetryReplay rp = TelemetryReplay::build(tm);
+  int pos = 0, att = 0;
+  for (const ReplayEvent& ev : rp.events()) {
+    if (ev.message.find("position outlier") != std::string::npos && ev.t_s == 600.0) ++pos;
+    if (ev.message.find("attitude outlier") != std::string::npos && ev.t_s == 300.0) ++att;
+  }
+  EXPECT_EQ(pos, 1);
+  EXPECT_EQ(att, 1);
+  EXPECT_EQ(rp.positionSummary().outliers, 1u);
+  EXPECT_EQ(rp.attitudeSummary().outliers, 1u);
+  const Errors clean = errors(TelemetryReplay::build(synth(1.0, 5.0, 10.0)), 0.0, 1200.0, 0.5);
+  const Errors near_pos = errors(rp, 590.0, 610.0, 0.5), near_att = errors(rp, 290.0, 310.0, 0.5);
+  std::printf("[ figures ] around the outliers: position max %.3f m, attitude max %.3f arcsec (clean RMS %.3f m, %.3f arcsec)\n",
+              near_pos.pos_max_m, near_att.att_max_arcsec, clean.pos_rms_m, clean.att_rms_arcsec);
+  EXPECT_LT(near_pos.pos_max_m, 5.0);        // vs the 2.3 km jump
+  EXPECT_LT(near_att.att_max_arcsec, 15.0);  // vs the 1800 arcsec jump
+}
+
+TEST(TelemetryReplay, GapStaysAGap) {
+  const Telemetry tm = synth(1.0, 5.0, 10.0, 7, false, {{400.0, 460.0}});
+  const TelemetryReplay rp = TelemetryReplay::build(tm);
+  for (double t : {399.5, 420.0, 459.5}) {
+    const ReplaySample s = rp.at(t);
+    EXPECT_TRUE(s.gap) << t;
+    EXPECT_FALSE(s.has_position || s.has_attitude) << t;
+  }
+  EXPECT_TRUE(rp.at(399.0).has_position && !rp.at(399.0).gap);
+  EXPECT_TRUE(rp.at(460.0).has_attitude);
+  EXPECT_EQ(rp.positionSummary().runs, 2u);
+  ReplayOptions wide;
+  wide.max_gap_s = 100.0;  // --max-gap-s 100: the 61 s gap is bridged
+  EXPECT_FALSE(TelemetryReplay::build(tm, wide).at(420.0).gap);
+}
+
+TEST(TelemetryReplay, SignFlipsChangeNothing) {
+  const TelemetryReplay a = TelemetryReplay::build(synth(1.0, 5.0, 10.0, 7, false));
+  const TelemetryReplay b = TelemetryReplay::build(synth(1.0, 5.0, 10.0, 7, true));
+  bool reported = false;
+  for (const ReplayEvent& ev : b.events()) reported |= ev.message.find("sign flip") != std::string::npos;
+  EXPECT_TRUE(reported);
+  for (double t = 0.0; t <= 1200.0; t += 0.7) {
+    EXPECT_LT(a.at(t).attitude.q_body_from_eci.angularDistance(b.at(t).attitude.q_body_from_eci), 1e-12);
+    EXPECT_LT((a.at(t).attitude.w_body_eci_rad_s - b.at(t).attitude.w_body_eci_rad_s).norm(), 1e-12);
+  }
+}
+
+TEST(TelemetryReplay, DuplicatesDisorderAndNansAreHandledAndReported) {
+  const Telemetry tm = synth(1.0, 5.0, 10.0);
+  Telemetry messy = tm;
+  std::swap(messy.samples[100], messy.samples[101]);
+  messy.samples.push_back(tm.samples[500]);  // exact repeat
+  TelemetrySample conflicting = tm.samples[700];
+  conflicting.r_eci_m.x() += 50.0;
+  messy.samples.push_back(conflicting);
+  TelemetrySample nan = tm.samples[800];
+  nan.t_s = 800.5;
+  nan.r_eci_m.y() = std::nan("");
+  nan.q_body_from_eci.w() = std::nan("");
+  messy.samples.push_back(nan);
+  const TelemetryReplay clean = TelemetryReplay::build(tm), rp = TelemetryReplay::build(messy);
+  std::string all;
+  for (const ReplayEvent& ev : rp.events()) all += ev.message + "\n";
+  EXPECT_NE(all.find("out of time order"), std::string::npos);
+  EXPECT_NE(all.find("duplicate time, repeated sample dropped"), std::string::npos);
+  EXPECT_NE(all.find("duplicate time with a different state (50.000 m away)"), std::string::npos);
+  EXPECT_NE(all.find("position: NaN"), std::string::npos);
+  EXPECT_NE(all.find("attitude: NaN"), std::string::npos);
+  for (double t = 0.0; t <= 1200.0; t += 0.9) {
+    EXPECT_LT((clean.at(t).eci.r_m - rp.at(t).eci.r_m).norm(), 1e-9);
+    EXPECT_LT(clean.at(t).attitude.q_body_from_eci.angularDistance(rp.at(t).attitude.q_body_from_eci), 1e-12);
+  }
+}
+
+TEST(TelemetryReplay, InterpolationErrorBetweenExactSamples) {
+  // Noise-free samples every 10 s, --smooth none: the error between samples is the interpolant's.
+  const TelemetryReplay rp = TelemetryReplay::build(synth(10.0, 0.0, 0.0), ReplayOptions{false, {}, {}, {}});
+  const Errors e = errors(rp, 5.0, 1195.0, 1.0);
+  // Positions alone (no velocity): the C2 cubic spline of 001.
+  Telemetry no_v = synth(10.0, 0.0, 0.0);
+  for (TelemetrySample& s : no_v.samples) s.has_velocity = false;
+  const Errors ev = errors(TelemetryReplay::build(no_v, ReplayOptions{false, {}, {}, {}}), 5.0, 1195.0, 1.0);
+  const Errors inner = errors(rp, 25.0, 1175.0, 1.0);  // away from the estimated end slopes
+  std::printf("[ figures ] 10 s exact samples: orbit-aware position max %.3g m, spline-only position max %.3g m, "
+              "attitude MRP spline max %.3g arcsec (%.3g arcsec beyond 25 s from the ends)\n", e.pos_max_m, ev.pos_max_m,
+              e.att_max_arcsec, inner.att_max_arcsec);
+  EXPECT_LT(e.pos_max_m, 0.5);  // two-body truth against the J2 model of the blend
+  EXPECT_LT(ev.pos_max_m, 0.05);
+  EXPECT_LT(e.att_max_arcsec, 1.0);
+  EXPECT_LT(inner.att_max_arcsec, 0.5);  // h^4 |sigma""""| / 384 x 4 ~ 0.26 arcsec for this motion
+}
+
+TEST(TelemetryReplay, OrbitAwareReplayOfHourlyIssSamplesStaysOnTheOrbit) {
+  // Leave-one-out on the real ISS ephemeris: replay the samples every 2 h, compare at the odd
+  // hours with the file's own (JSC) states; and check that the hourly replay never enters the Earth.
+  const Telemetry iss = readOem(std::string(VIZIR_SOURCE_DIR) + "/tests/data/ccsds/ISS.resampled.truncated.txt");
+  Telemetry even = iss;
+  even.samples.clear();
+  for (size_t k = 0; k < iss.samples.size(); k += 2) even.samples.push_back(iss.samples[k]);
+  const TelemetryReplay rp = TelemetryReplay::build(even);
+  double worst = 0.0;
+  for (size_t k = 1; k + 1 < iss.samples.size(); k += 2)
+    worst = std::max(worst, (rp.at(iss.samples[k].t_s).eci.r_m - iss.samples[k].r_eci_m).norm());
+  const TelemetryReplay hourly = TelemetryReplay::build(iss);
+  double min_radius = 1e30, max_radius = 0.0;
+  for (double t = 0.0; t <= 86400.0; t += 30.0) {
+    const double r = hourly.at(t).eci.r_m.norm();
+    min_radius = std::min(min_radius, r);
+    max_radius = std::max(max_radius, r);
+  }
+  std::printf("[ figures ] ISS OEM, 2 h samples, orbit-aware replay at the left-out hours: max error %.1f m; "
+              "hourly replay radius %.1f .. %.1f km\n", worst, min_radius / 1e3, max_radius / 1e3);
+  EXPECT_LT(worst, 2000.0);
+  EXPECT_GT(min_radius, 6378137.0 + 350e3);  // ISS at ~410-420 km: never through the Earth
+  EXPECT_LT(max_radius, 6378137.0 + 450e3);
+}
+
+}  // namespace
+}  // namespace vizir

@@ -42,6 +42,11 @@ int runReplay(const std::vector<std::string>& argv) {
   for (const ReplayBlockSummary* s : {&replay.positionSummary(), &replay.attitudeSummary()})
     if (s->samples && s->period_s > 0.0) period = std::min(period == 1.0 ? s->period_s : period, s->period_s);
   const double step = args.number("step", period, 1e-4, 86400.0);
+  const double rows = (replay.t1_s() - replay.t0_s()) / step;
+  if (rows > 2e7)
+    throw InputError("replay: " + std::to_string(static_cast<long long>(rows)) +
+                     " output rows from t = " + std::to_string(replay.t0_s()) + " to " +
+                     std::to_string(replay.t1_s()) + " s; give a larger --step");
   AtomicOutputFile out(args.value("out").value_or("replay.csv"));
   writeCsvHeader(out.stream(), replayCsvColumns());
   std::optional<MissionClock> clock;
@@ -54,6 +59,10 @@ int runReplay(const std::vector<std::string>& argv) {
   const size_t shown = std::min<size_t>(replay.events().size(), 200);
   for (size_t i = 0; i < shown; ++i) {
     const ReplayEvent& e = replay.events()[i];
+    if (e.whole_series) {
+      std::fprintf(stderr, "replay: %s\n", e.message.c_str());
+      continue;
+    }
     std::fprintf(stderr, "replay: t = %.6f s%s: %s\n", e.t_s,
                  e.line ? (" (line " + std::to_string(e.line) + ")").c_str() : "", e.message.c_str());
   }

@@ -133,7 +133,10 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
     rp.t1_ = std::max(rp.t1_, att.t_s.back());
   }
   std::stable_sort(rp.events_.begin(), rp.events_.end(),
-                   [](const ReplayEvent& a, const ReplayEvent& b) { return a.t_s < b.t_s; });
+                   [](const ReplayEvent& a, const ReplayEvent& b) {
+                     if (a.whole_series != b.whole_series) return a.whole_series;  // summaries first
+                     return a.t_s < b.t_s;
+                   });
   return rp;
 }
 

@@ -53,7 +53,7 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
   out.velocity = without_v == 0;
   if (without_v && without_v < keep.size())
     events.push_back({0.0, 0, "position: " + std::to_string(without_v) +
-                                  " sample(s) without velocity: velocities ignored, taken from the spline"});
+                                  " sample(s) without velocity: velocities ignored, taken from the spline", true});
   for (size_t i : sortedIndices(tm, keep, "position", events)) {
     const TelemetrySample& s = tm.samples[i];
     if (!out.t_s.empty() && s.t_s - out.t_s.back() < 1e-9) {
@@ -90,7 +90,7 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
   }
   if (renormalised)
     events.push_back({0.0, 0, "attitude: " + std::to_string(renormalised) +
-                                  " quaternion(s) not of unit norm (by more than 1e-6), normalised"});
+                                  " quaternion(s) not of unit norm (by more than 1e-6), normalised", true});
   for (size_t i : sortedIndices(tm, keep, "attitude", events)) {
     const TelemetrySample& s = tm.samples[i];
     Eigen::Quaterniond q = s.q_body_from_eci.normalized();
@@ -113,7 +113,7 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
   }
   if (flips)
     events.push_back({0.0, 0, "attitude: " + std::to_string(flips) +
-                                  " quaternion sign flip(s) (q and -q are one attitude): made continuous"});
+                                  " quaternion sign flip(s) (q and -q are one attitude): made continuous", true});
   return out;
 }
 

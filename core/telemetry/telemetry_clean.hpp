@@ -19,6 +19,7 @@ struct ReplayEvent {
   double t_s = 0.0;
   int line = 0;  ///< source line, 0 when not from one line
   std::string message;
+  bool whole_series = false;  ///< a summary over the block (t_s, line unused)
 };
 
 struct PositionSeries {

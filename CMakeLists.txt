@@ -33,7 +33,7 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Threads REQUIRED)
 
 if(VIZIR_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Test)
   set(CMAKE_AUTOMOC ON)
 endif()
 

@@ -3,4 +3,4 @@ file(GLOB_RECURSE VIZIR_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 add_library(vizir_ui STATIC ${VIZIR_UI_SOURCES})
 target_include_directories(vizir_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vizir_ui PUBLIC vizir_core Qt6::Core Qt6::Gui Qt6::Widgets)
+target_link_libraries(vizir_ui PUBLIC vizir_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Charts)

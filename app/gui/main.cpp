@@ -1,7 +1,8 @@
 // vizir [MISSION.json] [--screenshot FILE.png] [--at-time T_S] [--size WxH]
 // Interactive: opens the main window (and the mission, reporting its errors in a dialog).
 // --screenshot: batch; opens the mission (bad input: message on stderr, exit 2, no window),
-// lays the window out at --size, saves a PNG of the whole window atomically and exits 0.
+// computes its guidance synchronously, sets the time (--at-time), lays the window out at
+// --size, saves a PNG of the whole window (map in the centre) atomically and exits 0.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
@@ -118,13 +119,15 @@ int main(int argc, char** argv) {
   opts.autosave = !batch;
   vizir::ui::MainWindow w(opts);
   if (batch) w.setPrompts(std::make_unique<StderrPrompts>());
-  w.setMissionTime(atTime);
 
   if (!pos.isEmpty()) {
     if (!w.openFile(pos.first()) && batch) return kExitBadInput;
   } else if (!batch) {
     w.offerRecovery();
   }
+  // A screenshot shows the computed routes: compute here, before the picture, not in the worker.
+  if (batch && !pos.isEmpty()) w.computeNow();
+  if (atTime) w.setMissionTime(atTime);
 
   if (!batch) {
     w.show();

@@ -13,6 +13,12 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QToolButton>
+#include <QActionGroup>
+#include <QTreeWidget>
+#include "core/mission/mission_names.hpp"
+#include "ui/document/replace_mission_command.hpp"
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -27,7 +33,18 @@
 #include "ui/document/autosaver.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/document/recent_files.hpp"
+#include "ui/document/geojson_routes.hpp"
+#include "ui/imv/imv_view.hpp"
+#include "ui/map/map_model.hpp"
+#include "ui/plots/plots_panel.hpp"
+#include "ui/map/map_route_editor.hpp"
+#include "ui/map/map_widget.hpp"
 #include "ui/panels/mission_summary_panel.hpp"
+#include "ui/panels/route_panel.hpp"
+#include "ui/panels/route_table.hpp"
+#include "ui/timeline/time_source.hpp"
+#include "ui/timeline/timeline_widget.hpp"
+#include "ui/worker/compute_controller.hpp"
 
 namespace vizir::ui {
 
@@ -36,7 +53,7 @@ namespace {
 const char* const kGeometryKey = "mainWindow/geometry";
 const char* const kStateKey = "mainWindow/state";
 // Bump when docks or tool bars change so an old saved state is not applied to a new layout.
-constexpr int kLayoutVersion = 1;
+constexpr int kLayoutVersion = 2;
 
 QStringList toQStringList(const std::vector<std::string>& v) {
   QStringList out;
@@ -61,11 +78,19 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
     connect(autosaver_, &Autosaver::autosaveFailed, this,
             [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
   }
-  setCentralWidget(summary_);
+  summary_->setObjectName(QStringLiteral("missionSummary"));
+  time_ = new TimeSource(this);
+  compute_ = new ComputeController(doc_, this);
+  mapModel_ = new MapModel(this);
+  editor_ = new MapRouteEditor(doc_, mapModel_, this);
+  map_ = new MapWidget(mapModel_, editor_, this);
+  setCentralWidget(map_);
   createActions();
   createMenus();
+  createRouteTools();
   createDocks();
   createStatusBar();
+  createComputation();
 
   connect(doc_, &MissionDocument::pathChanged, this, [this] { updateTitle(); updateFileLabel(); });
   connect(doc_, &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });
@@ -128,6 +153,9 @@ void MainWindow::createMenus() {
   file->addAction(saveAct_);
   file->addAction(saveAsAct_);
   file->addSeparator();
+  importAct_ = file->addAction(tr("&Import Routes (GeoJSON)…"), this, &MainWindow::importGeoJson);
+  exportAct_ = file->addAction(tr("&Export Routes (GeoJSON)…"), this, &MainWindow::exportGeoJson);
+  file->addSeparator();
   file->addAction(quitAct_);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -149,6 +177,43 @@ void MainWindow::createMenus() {
 }
 
 void MainWindow::createDocks() {
+  auto* summaryDock = new QDockWidget(tr("Mission"), this);
+  summaryDock->setObjectName(QStringLiteral("missionDock"));
+  summaryDock->setWidget(summary_);
+  addDockWidget(Qt::RightDockWidgetArea, summaryDock);
+
+  routePanel_ = new RoutePanel(doc_, this);
+  auto* routeDock = new QDockWidget(tr("Route"), this);
+  routeDock->setObjectName(QStringLiteral("routeDock"));
+  routeDock->setWidget(routePanel_);
+  addDockWidget(Qt::RightDockWidgetArea, routeDock);
+  connect(mapModel_, &MapModel::selectionChanged, routePanel_,
+          [this](int route, int) { routePanel_->setRoute(route); });
+  connect(summary_->routeTable(), &QTreeWidget::currentItemChanged, this,
+          [this](QTreeWidgetItem* it) {
+            if (it) mapModel_->select(summary_->routeTable()->indexOfTopLevelItem(it));
+          });
+
+  plots_ = new PlotsPanel(this);
+  auto* plotsDock = new QDockWidget(tr("Plots"), this);
+  plotsDock->setObjectName(QStringLiteral("plotsDock"));
+  plotsDock->setWidget(plots_);
+  addDockWidget(Qt::RightDockWidgetArea, plotsDock);
+  imv_ = new ImvView(this);
+  auto* imvDock = new QDockWidget(tr("Image motion"), this);
+  imvDock->setObjectName(QStringLiteral("imvDock"));
+  imvDock->setWidget(imv_);
+  addDockWidget(Qt::RightDockWidgetArea, imvDock);
+  connect(mapModel_, &MapModel::selectionChanged, plots_,
+          [this](int route, int) { plots_->setSelectedRoute(route); });
+
+  // The timeline is a tool bar along the bottom: the whole width for the slider.
+  timeline_ = new TimelineWidget(time_, this);
+  auto* timeBar = new QToolBar(tr("Timeline"), this);
+  timeBar->setObjectName(QStringLiteral("timelineToolBar"));
+  timeBar->addWidget(timeline_);
+  addToolBar(Qt::BottomToolBarArea, timeBar);
+
   messagesDock_ = new QDockWidget(tr("Messages"), this);
   messagesDock_->setObjectName(QStringLiteral("messagesDock"));
   messages_ = new QPlainTextEdit(messagesDock_);
@@ -157,14 +222,27 @@ void MainWindow::createDocks() {
   messages_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   messages_->setPlaceholderText(tr("Files opened and saved, errors and autosaves appear here."));
   messagesDock_->setWidget(messages_);
-  addDockWidget(Qt::BottomDockWidgetArea, messagesDock_);
-  resizeDocks({messagesDock_}, {90}, Qt::Vertical);
+  addDockWidget(Qt::RightDockWidgetArea, messagesDock_);
+  // One tab group beside the map, so the window still fits 800x600 (the screenshot size of the
+  // tests) and the map keeps its height; the docks can be rearranged (the layout is saved).
+  tabifyDockWidget(summaryDock, routeDock);
+  tabifyDockWidget(routeDock, plotsDock);
+  tabifyDockWidget(plotsDock, imvDock);
+  summaryDock->raise();
+  resizeDocks({summaryDock, messagesDock_}, {400, 90}, Qt::Vertical);
+  resizeDocks({summaryDock}, {470}, Qt::Horizontal);
 
   QAction* t = messagesDock_->toggleViewAction();
   t->setShortcut(QKeySequence(Qt::ALT | Qt::Key_0));
   viewMenu_->addAction(t);
+  viewMenu_->addAction(summaryDock->toggleViewAction());
+  viewMenu_->addAction(routeDock->toggleViewAction());
+  viewMenu_->addAction(timeBar->toggleViewAction());
+  viewMenu_->addAction(plotsDock->toggleViewAction());
+  viewMenu_->addAction(imvDock->toggleViewAction());
   viewMenu_->addSeparator();
   viewMenu_->addAction(fileToolBar_->toggleViewAction());
+  viewMenu_->addAction(routeToolBar_->toggleViewAction());
 }
 
 void MainWindow::createStatusBar() {
@@ -177,13 +255,31 @@ void MainWindow::createStatusBar() {
   timeLabel_ = new QLabel(this);
   timeLabel_->setObjectName(QStringLiteral("timeLabel"));
   timeLabel_->setToolTip(tr("Mission time, seconds from the epoch"));
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName(QStringLiteral("computeProgress"));
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->setTextVisible(true);
+  progress_->hide();
+  cancelButton_ = new QToolButton(this);
+  cancelButton_->setObjectName(QStringLiteral("cancelComputeButton"));
+  cancelButton_->setIcon(style()->standardIcon(QStyle::SP_BrowserStop));
+  cancelButton_->setToolTip(tr("Cancel the computation"));
+  cancelButton_->hide();
   statusBar()->addWidget(fileLabel_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancelButton_);
   statusBar()->addPermanentWidget(cursorLabel_);
   statusBar()->addPermanentWidget(timeLabel_);
   setMissionTime(std::nullopt);
 }
 
 void MainWindow::setMissionTime(std::optional<double> t_s) {
+  if (t_s) {
+    time_->setSpan(std::min(time_->start_s(), *t_s), std::max(time_->end_s(), *t_s));
+    time_->setTime(*t_s);
+    t_s = time_->time_s();
+  }
   missionTime_ = t_s;
   timeLabel_->setText(t_s ? tr("t = %1 s").arg(*t_s, 0, 'f', 3) : tr("t = — s"));
 }
@@ -369,6 +465,155 @@ void MainWindow::saveLayout() {
   QSettings s;
   s.setValue(kGeometryKey, saveGeometry());
   s.setValue(kStateKey, saveState(kLayoutVersion));
+}
+
+
+void MainWindow::createRouteTools() {
+  QMenu* menu = new QMenu(tr("&Routes"), this);
+  menuBar()->insertMenu(viewMenu_->menuAction(), menu);
+  routeToolBar_ = addToolBar(tr("Routes"));
+  routeToolBar_->setObjectName(QStringLiteral("routeToolBar"));
+  auto* group = new QActionGroup(this);
+  group->setExclusive(true);
+  auto addTool = [&](const QString& text, const QString& tip, std::optional<RouteKind> kind,
+                     const QKeySequence& key) {
+    QAction* a = group->addAction(text);
+    a->setCheckable(true);
+    a->setStatusTip(tip);
+    a->setShortcut(key);
+    a->setData(kind ? static_cast<int>(*kind) : -1);
+    connect(a, &QAction::triggered, this, [this, kind] { editor_->setDrawKind(kind); });
+    menu->addAction(a);
+    routeToolBar_->addAction(a);
+    drawActs_ << a;
+  };
+  addTool(tr("Select"), tr("Select, drag and delete route points"), std::nullopt,
+          QKeySequence(Qt::Key_S));
+  addTool(tr("Track"), tr("Click the map: a track route at the current time"), RouteKind::Track,
+          QKeySequence(Qt::Key_T));
+  addTool(tr("Orthodromic"), tr("Click the map to add the route's points; Enter ends it"),
+          RouteKind::Orthodromic, QKeySequence(Qt::Key_O));
+  addTool(tr("Curve"), tr("Click the map to add the curve's points; Enter ends it"),
+          RouteKind::Curve, QKeySequence(Qt::Key_C));
+  addTool(tr("Area"), tr("Click the map to add the polygon's corners; Enter ends it"),
+          RouteKind::Area, QKeySequence(Qt::Key_A));
+  addTool(tr("Stereo"), tr("Click the map: a stereo pair of the clicked target"),
+          RouteKind::Stereo, QKeySequence(Qt::Key_P));
+  drawActs_.first()->setChecked(true);
+  connect(editor_, &MapRouteEditor::drawKindChanged, this, [this](std::optional<RouteKind> k) {
+    if (QAction* a = drawAction(k ? std::optional<int>(static_cast<int>(*k)) : std::nullopt))
+      a->setChecked(true);
+  });
+  menu->addSeparator();
+  QAction* del = menu->addAction(tr("Delete Selection"), editor_, &MapRouteEditor::deleteSelection);
+  del->setShortcut(QKeySequence::Delete);
+  del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  map_->addAction(del);
+}
+
+QAction* MainWindow::drawAction(std::optional<int> kind) const {
+  for (QAction* a : drawActs_)
+    if (a->data().toInt() == kind.value_or(-1)) return a;
+  return nullptr;
+}
+
+void MainWindow::createComputation() {
+  QMenu* menu = new QMenu(tr("&Compute"), this);
+  menuBar()->insertMenu(viewMenu_->menuAction(), menu);
+  computeAct_ = menu->addAction(tr("&Compute Now"), compute_, &ComputeController::compute);
+  computeAct_->setShortcut(QKeySequence(Qt::Key_F5));
+  cancelAct_ = menu->addAction(tr("C&ancel Computation"), compute_, &ComputeController::cancel);
+  cancelAct_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+  cancelAct_->setEnabled(false);
+  autoComputeAct_ = menu->addAction(tr("&Recompute After Each Edit"));
+  autoComputeAct_->setCheckable(true);
+  autoComputeAct_->setChecked(true);
+  connect(autoComputeAct_, &QAction::toggled, compute_, &ComputeController::setAutoCompute);
+  connect(cancelButton_, &QToolButton::clicked, compute_, &ComputeController::cancel);
+
+  connect(compute_, &ComputeController::busyChanged, this, [this](bool busy) {
+    progress_->setVisible(busy);
+    cancelButton_->setVisible(busy);
+    cancelAct_->setEnabled(busy);
+    if (busy) progress_->setValue(0);
+  });
+  connect(compute_, &ComputeController::progressed, this, [this](double f, const QString& stage) {
+    progress_->setValue(static_cast<int>(f * 1000));
+    progress_->setFormat(stage);
+  });
+  connect(compute_, &ComputeController::message, this, &MainWindow::log);
+  connect(compute_, &ComputeController::resultChanged, this, [this](const ComputeResultPtr& r) {
+    mapModel_->setResult(r);
+    routePanel_->setResult(r);
+    plots_->setResult(r);
+    imv_->setResult(r);
+    time_->setSpan(r->span_t0_s, r->span_t1_s);
+    if (!missionTime_ && !r->mission.routes.empty()) time_->setTime(r->mission.routes.front().start_s);
+    log(tr("Computed %1 routes, %2 problems").arg(r->routes.size()).arg(r->errors.size()));
+  });
+  connect(time_, &TimeSource::timeChanged, this, [this](double t) {
+    missionTime_ = t;
+    timeLabel_->setText(tr("t = %1 s").arg(t, 0, 'f', 3));
+    mapModel_->setTime(t);
+    plots_->setTime(t);
+    imv_->setTime(t);
+    editor_->setNewRouteStart(t);
+  });
+  connect(doc_, &MissionDocument::missionChanged, this, [this] {
+    mapModel_->setMission(doc_->mission());
+    timeline_->setRoutes(doc_->mission().routes);
+  });
+  connect(map_, &MapWidget::cursorMoved, this, [this](double lat, double lon) {
+    cursorLabel_->setText(tr("lat %1°  lon %2°").arg(lat, 0, 'f', 4).arg(lon, 0, 'f', 4));
+  });
+  connect(map_, &MapWidget::cursorLeft, this, [this] { cursorLabel_->setText(tr("lat —  lon —")); });
+  if (!mapModel_->dayImageProblem().isEmpty()) log(mapModel_->dayImageProblem());
+  mapModel_->setMission(doc_->mission());
+}
+
+void MainWindow::computeNow() { compute_->computeNow(); }
+
+void MainWindow::importGeoJson() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import Routes"), QString(),
+                                                    tr("GeoJSON (*.geojson *.json);;All files (*)"));
+  if (!path.isEmpty()) importGeoJsonFile(path);
+}
+
+void MainWindow::exportGeoJson() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Export Routes"), QString(),
+                                              tr("GeoJSON (*.geojson)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".geojson");
+  exportGeoJsonFile(path);
+}
+
+bool MainWindow::importGeoJsonFile(const QString& path) {
+  try {
+    const std::vector<RouteSpec> routes = loadGeoJsonRoutes(path);
+    Mission m = doc_->mission();
+    m.routes.insert(m.routes.end(), routes.begin(), routes.end());
+    doc_->undoStack()->push(new ReplaceMissionCommand(
+        doc_, m, tr("Import %1 routes from %2").arg(routes.size()).arg(QFileInfo(path).fileName())));
+    log(tr("Imported %1 routes from %2").arg(routes.size()).arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    log(QString::fromStdString(e.what()));
+    prompts_->reportErrors(this, tr("Cannot import “%1”.").arg(QFileInfo(path).fileName()),
+                           {QString::fromStdString(e.what())});
+    return false;
+  }
+}
+
+bool MainWindow::exportGeoJsonFile(const QString& path) {
+  try {
+    saveGeoJsonRoutes(doc_->mission(), path);
+    log(tr("Exported the routes to %1").arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    prompts_->reportErrors(this, tr("Cannot export “%1”.").arg(QFileInfo(path).fileName()),
+                           {QString::fromStdString(e.what())});
+    return false;
+  }
 }
 
 }  // namespace vizir::ui

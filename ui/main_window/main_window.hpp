@@ -1,7 +1,9 @@
-// The application window: File (New, Open, Open Recent, Save, Save As, Quit), View (docks and
-// tool bars), Help; the mission summary as central view for now (the map and the 3D view will
-// take the centre, the summary moving to a dock); a Messages dock; a status bar with the file,
-// the cursor's lat/lon and the mission time. Owns the MissionDocument and its Autosaver.
+// The application window: File (New, Open, Open Recent, Save, Save As, GeoJSON import/export,
+// Quit), Edit (undo, redo), Routes (draw tools), Compute, View (docks and tool bars), Help; the
+// map in the centre; docks for the mission summary, the selected route, the plots, the IMV
+// heatmap, the timeline and the messages; a status bar with the file, the computation's progress and a cancel button, the
+// cursor's lat/lon and the mission time. Owns the document, its Autosaver, the computation
+// controller and the one TimeSource every view follows.
 #pragma once
 
 #include <QMainWindow>
@@ -15,13 +17,24 @@ class QDockWidget;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
+class QProgressBar;
+class QToolButton;
 class QSettings;
 class QToolBar;
 
 namespace vizir::ui {
 
 class Autosaver;
+class ComputeController;
+class MapModel;
+class MapRouteEditor;
+class MapWidget;
+class ImvView;
+class PlotsPanel;
 class MissionDocument;
+class RoutePanel;
+class TimeSource;
+class TimelineWidget;
 class MissionSummaryPanel;
 class RecentFiles;
 
@@ -46,6 +59,17 @@ class MainWindow : public QMainWindow {
   RecentFiles* recentFiles() const { return recent_.get(); }
   Autosaver* autosaver() const { return autosaver_; }
   QMenu* recentMenu() const { return recentMenu_; }
+  MapWidget* mapWidget() const { return map_; }
+  MapModel* mapModel() const { return mapModel_; }
+  MapRouteEditor* routeEditor() const { return editor_; }
+  ComputeController* computation() const { return compute_; }
+  TimeSource* timeSource() const { return time_; }
+  RoutePanel* routePanel() const { return routePanel_; }
+  PlotsPanel* plotsPanel() const { return plots_; }
+  ImvView* imvView() const { return imv_; }
+  QPlainTextEdit* messages() const { return messages_; }
+  /// The tool bar's action that draws routes of `kind` (nullopt: the select tool).
+  QAction* drawAction(std::optional<int> kind) const;
 
   /// Loads `path` into the document (the caller has dealt with unsaved changes). On error the
   /// prompts report every message and the old mission stays. Offers a newer autosave.
@@ -64,6 +88,14 @@ class MainWindow : public QMainWindow {
   bool save();
   bool saveAs();
   void about();
+  /// Computes the mission on this thread and shows the result (batch screenshots).
+  void computeNow();
+  void importGeoJson();
+  void exportGeoJson();
+  /// Appends the routes of a GeoJSON file (one undoable command). Reports and returns false on
+  /// error, changing nothing.
+  bool importGeoJsonFile(const QString& path);
+  bool exportGeoJsonFile(const QString& path);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -73,6 +105,8 @@ class MainWindow : public QMainWindow {
   void createMenus();
   void createDocks();
   void createStatusBar();
+  void createRouteTools();
+  void createComputation();
   void rebuildRecentMenu();
   void openRecent(const QString& path);
   /// Asks about unsaved changes; false when the user cancels.
@@ -107,6 +141,25 @@ class MainWindow : public QMainWindow {
   QAction* redoAct_ = nullptr;
   QAction* aboutAct_ = nullptr;
   QToolBar* fileToolBar_ = nullptr;
+  QToolBar* routeToolBar_ = nullptr;
+  QList<QAction*> drawActs_;  ///< select, then one per RouteKind
+  QAction* computeAct_ = nullptr;
+  QAction* cancelAct_ = nullptr;
+  QAction* autoComputeAct_ = nullptr;
+  QAction* importAct_ = nullptr;
+  QAction* exportAct_ = nullptr;
+
+  TimeSource* time_ = nullptr;
+  ComputeController* compute_ = nullptr;
+  MapModel* mapModel_ = nullptr;
+  MapRouteEditor* editor_ = nullptr;
+  MapWidget* map_ = nullptr;
+  RoutePanel* routePanel_ = nullptr;
+  TimelineWidget* timeline_ = nullptr;
+  PlotsPanel* plots_ = nullptr;
+  ImvView* imv_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QToolButton* cancelButton_ = nullptr;
 };
 
 }  // namespace vizir::ui

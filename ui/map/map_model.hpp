@@ -1,0 +1,74 @@
+// What the map shows, independent of how it is drawn: the mission's routes (the document's
+// current points, so edits appear at once), the latest computation (ground track, traces,
+// swaths), the current time with what belongs to it (sub-solar point, each array's footprint,
+// the swath swept so far) and the selection. The painter reads it; the widget edits the view.
+#pragma once
+
+#include <QImage>
+#include <QObject>
+#include <optional>
+#include <vector>
+
+#include "core/mission/mission.hpp"
+#include "ui/map/map_view.hpp"
+#include "ui/worker/guidance_worker.hpp"
+
+namespace vizir::ui {
+
+class MapModel : public QObject {
+  Q_OBJECT
+
+ public:
+  /// Debian's xplanet-images day map (NASA Blue Marble, public domain).
+  static constexpr const char* kDayImagePath = "/usr/share/xplanet/images/earth.jpg";
+
+  explicit MapModel(QObject* parent = nullptr);
+
+  /// Null when the image is missing: the painter uses a plain ocean colour.
+  const QImage& dayImage() const { return day_; }
+  /// Why there is no day image ("" when there is one).
+  const QString& dayImageProblem() const { return dayProblem_; }
+
+  const Mission& mission() const { return mission_; }
+  const ComputeResultPtr& result() const { return result_; }
+  double time_s() const { return t_s_; }
+  /// Sub-solar point at the current time (needs a result for the clock and Earth rotation).
+  const std::optional<GeoDeg>& subSolar() const { return subSolar_; }
+  /// Route whose guidance is active now, and each array's left/centre/right ground points.
+  int activeRoute() const { return active_; }
+  const std::vector<std::vector<GeoTimePoint>>& footprint() const { return footprint_; }
+
+  int selectedRoute() const { return selRoute_; }
+  int selectedPoint() const { return selPoint_; }
+  /// Points of a route shown while it is dragged (overrides the mission's until cleared).
+  void setPreview(int route, std::vector<LatLonDeg> points);
+  void clearPreview();
+  std::vector<LatLonDeg> pointsOf(int route) const;
+
+ public slots:
+  void setMission(const vizir::Mission& m);
+  void setResult(const vizir::ui::ComputeResultPtr& r);
+  void setTime(double t_s);
+  void select(int route, int point = -1);
+
+ signals:
+  void changed();
+  void selectionChanged(int route, int point);
+
+ private:
+  void updateInstant();
+
+  QImage day_;
+  QString dayProblem_;
+  Mission mission_;
+  ComputeResultPtr result_;
+  double t_s_ = 0.0;
+  std::optional<GeoDeg> subSolar_;
+  int active_ = -1;
+  std::vector<std::vector<GeoTimePoint>> footprint_;
+  int selRoute_ = -1, selPoint_ = -1;
+  int previewRoute_ = -1;
+  std::vector<LatLonDeg> preview_;
+};
+
+}  // namespace vizir::ui

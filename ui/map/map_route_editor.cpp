@@ -1,0 +1,190 @@
+#include "ui/map/map_route_editor.hpp"
+
+#include <QContextMenuEvent>
+#include <QKeyEvent>
+#include <QMenu>
+#include <QMouseEvent>
+#include <cmath>
+
+#include "core/mission/mission_names.hpp"
+#include "ui/document/commands/add_route_command.hpp"
+#include "ui/document/commands/add_route_point_command.hpp"
+#include "ui/document/commands/move_route_point_command.hpp"
+#include "ui/document/commands/remove_route_command.hpp"
+#include "ui/document/commands/remove_route_point_command.hpp"
+#include "ui/document/mission_document.hpp"
+#include "ui/document/route_points.hpp"
+#include "ui/map/map_model.hpp"
+#include "ui/map/map_view.hpp"
+
+namespace vizir::ui {
+namespace {
+
+constexpr double kDragThreshold_px = 3.0;
+constexpr double kNewTrackDuration_s = 60.0;
+
+LatLonDeg toLatLon(const GeoDeg& g) { return {g.lat_deg, g.lon_deg}; }
+
+}  // namespace
+
+MapRouteEditor::MapRouteEditor(MissionDocument* doc, MapModel* model, QObject* parent)
+    : QObject(parent), doc_(doc), model_(model) {
+  // Undo/redo or loading may remove the route being drawn.
+  connect(doc_, &MissionDocument::missionChanged, this, [this] {
+    if (drawing_ >= static_cast<int>(doc_->mission().routes.size())) drawing_ = -1;
+  });
+}
+
+void MapRouteEditor::setDrawKind(std::optional<RouteKind> kind) {
+  drawing_ = -1;
+  if (kind == drawKind_) return;
+  drawKind_ = kind;
+  emit drawKindChanged(kind);
+}
+
+void MapRouteEditor::finishDrawing() { drawing_ = -1; }
+
+std::optional<std::pair<int, int>> MapRouteEditor::pick(const MapView& v, const QPointF& p) const {
+  std::optional<std::pair<int, int>> best;
+  double bestD = kPickRadius_px;
+  const int n = static_cast<int>(doc_->mission().routes.size());
+  for (int k = 0; k < n; ++k) {
+    const std::vector<LatLonDeg> pts = model_->pointsOf(k);
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+      for (double off : v.wrapOffsets(pts[i].lon_deg, pts[i].lon_deg)) {
+        const QPointF q = v.toScreen(pts[i].lat_deg, pts[i].lon_deg + off);
+        const double d = std::hypot(q.x() - p.x(), q.y() - p.y());
+        if (d <= bestD) {
+          bestD = d;
+          best = std::make_pair(k, i);
+        }
+      }
+  }
+  return best;
+}
+
+void MapRouteEditor::addPoint(const LatLonDeg& p) {
+  const RouteKind kind = *drawKind_;
+  if (drawing_ >= 0 && takesPoints(kind)) {
+    doc_->undoStack()->push(new AddRoutePointCommand(doc_, drawing_, p));
+    model_->select(drawing_, static_cast<int>(routePoints(doc_->mission().routes[drawing_]).size()) - 1);
+    return;
+  }
+  RouteSpec r;
+  r.kind = kind;
+  r.law = defaultLaw(kind);
+  r.start_s = std::max(0.0, std::round(newStart_s_));
+  if (kind == RouteKind::Track) r.duration_s = kNewTrackDuration_s;
+  setRoutePoints(r, {p});
+  auto* cmd = new AddRouteCommand(doc_, r);
+  const int k = cmd->index();
+  doc_->undoStack()->push(cmd);
+  drawing_ = takesPoints(kind) ? k : -1;
+  model_->select(k, kind == RouteKind::Track ? -1 : 0);
+}
+
+bool MapRouteEditor::mousePress(const MapView& v, QMouseEvent* e) {
+  if (e->button() != Qt::LeftButton) return false;
+  if (drawKind_) {
+    addPoint(toLatLon(v.toGeo(e->position())));
+    return true;
+  }
+  const auto hit = pick(v, e->position());
+  if (!hit) {
+    model_->select(-1);
+    return false;  // the widget pans
+  }
+  model_->select(hit->first, hit->second);
+  dragRoute_ = hit->first;
+  dragPoint_ = hit->second;
+  pressPos_ = e->position();
+  dragged_ = false;
+  return true;
+}
+
+bool MapRouteEditor::mouseMove(const MapView& v, QMouseEvent* e) {
+  if (dragRoute_ < 0) return false;
+  const QPointF d = e->position() - pressPos_;
+  if (!dragged_ && std::hypot(d.x(), d.y()) < kDragThreshold_px) return true;
+  dragged_ = true;
+  std::vector<LatLonDeg> pts = routePoints(doc_->mission().routes[dragRoute_]);
+  pts.at(dragPoint_) = toLatLon(v.toGeo(e->position()));
+  model_->setPreview(dragRoute_, pts);
+  return true;
+}
+
+bool MapRouteEditor::mouseRelease(const MapView& v, QMouseEvent* e) {
+  if (dragRoute_ < 0 || e->button() != Qt::LeftButton) return false;
+  const int route = dragRoute_, point = dragPoint_;
+  dragRoute_ = dragPoint_ = -1;
+  model_->clearPreview();
+  if (dragged_)
+    doc_->undoStack()->push(
+        new MoveRoutePointCommand(doc_, route, point, toLatLon(v.toGeo(e->position()))));
+  dragged_ = false;
+  return true;
+}
+
+bool MapRouteEditor::mouseDoubleClick(const MapView&, QMouseEvent* e) {
+  if (!drawKind_ || e->button() != Qt::LeftButton) return false;
+  finishDrawing();
+  return true;
+}
+
+bool MapRouteEditor::key(QKeyEvent* e) {
+  switch (e->key()) {
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace:
+      deleteSelection();
+      return true;
+    case Qt::Key_Return:
+    case Qt::Key_Enter:
+      finishDrawing();
+      return true;
+    case Qt::Key_Escape:
+      if (drawing_ >= 0)
+        finishDrawing();
+      else
+        setDrawKind(std::nullopt);
+      return true;
+    default: return false;
+  }
+}
+
+void MapRouteEditor::deleteSelection() {
+  const int k = model_->selectedRoute(), i = model_->selectedPoint();
+  if (k < 0 || k >= static_cast<int>(doc_->mission().routes.size())) return;
+  const RouteSpec& r = doc_->mission().routes[k];
+  if (i >= 0 && takesPoints(r.kind)) {
+    doc_->undoStack()->push(new RemoveRoutePointCommand(doc_, k, i));
+    const int left = static_cast<int>(routePoints(doc_->mission().routes[k]).size());
+    model_->select(k, left == 0 ? -1 : std::min(i, left - 1));
+  } else {
+    deleteRoute(k);
+  }
+}
+
+void MapRouteEditor::deleteRoute(int route) {
+  if (route == drawing_) drawing_ = -1;
+  model_->select(-1);
+  doc_->undoStack()->push(new RemoveRouteCommand(doc_, route));
+}
+
+void MapRouteEditor::contextMenu(const MapView& v, QContextMenuEvent* e, QWidget* parent) {
+  const auto hit = pick(v, e->pos());
+  QMenu menu(parent);
+  if (hit) {
+    model_->select(hit->first, hit->second);
+    const RouteKind kind = doc_->mission().routes[hit->first].kind;
+    if (takesPoints(kind))
+      menu.addAction(tr("Delete point %1").arg(hit->second),
+                     [this, hit] { doc_->undoStack()->push(new RemoveRoutePointCommand(doc_, hit->first, hit->second)); model_->select(hit->first); });
+    menu.addAction(tr("Delete route %1").arg(hit->first), [this, hit] { deleteRoute(hit->first); });
+  }
+  if (drawing_ >= 0) menu.addAction(tr("Finish route"), [this] { finishDrawing(); });
+  if (drawKind_) menu.addAction(tr("Stop drawing"), [this] { setDrawKind(std::nullopt); });
+  if (menu.isEmpty()) return;
+  menu.exec(e->globalPos());
+}
+
+}  // namespace vizir::ui

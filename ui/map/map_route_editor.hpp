@@ -1,0 +1,73 @@
+// Route editing on the map, as undoable commands on the document: in draw mode a click starts a
+// route of the chosen kind at the current time (track routes need no point) and further clicks
+// add points to it until Enter, Escape or a double click; in select mode a click selects a point,
+// a drag moves it (one command on release), Delete removes the selected point (or a track or
+// stereo route, which have no removable point), and a context menu offers the same.
+#pragma once
+
+#include <QObject>
+#include <QPointF>
+#include <optional>
+
+#include "core/mission/mission.hpp"
+
+class QContextMenuEvent;
+class QKeyEvent;
+class QMouseEvent;
+class QWidget;
+
+namespace vizir::ui {
+
+class MapModel;
+class MapView;
+class MissionDocument;
+
+class MapRouteEditor : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr double kPickRadius_px = 9.0;
+
+  MapRouteEditor(MissionDocument* doc, MapModel* model, QObject* parent = nullptr);
+
+  /// nullopt: select/move mode; a kind: draw routes of that kind.
+  void setDrawKind(std::optional<RouteKind> kind);
+  std::optional<RouteKind> drawKind() const { return drawKind_; }
+  /// Start time given to new routes (the timeline's current time).
+  void setNewRouteStart(double t_s) { newStart_s_ = t_s; }
+  /// The route that clicks extend, -1 when none.
+  int drawingRoute() const { return drawing_; }
+  void finishDrawing();
+
+  /// (route, point) of the route point nearest `p` within the pick radius.
+  std::optional<std::pair<int, int>> pick(const MapView& v, const QPointF& p) const;
+
+  // Forwarded by the widget; true when the event was used (the widget pans otherwise).
+  bool mousePress(const MapView& v, QMouseEvent* e);
+  bool mouseMove(const MapView& v, QMouseEvent* e);
+  bool mouseRelease(const MapView& v, QMouseEvent* e);
+  bool mouseDoubleClick(const MapView& v, QMouseEvent* e);
+  bool key(QKeyEvent* e);
+  void contextMenu(const MapView& v, QContextMenuEvent* e, QWidget* parent);
+
+  void deleteSelection();
+  void deleteRoute(int route);
+
+ signals:
+  void drawKindChanged(std::optional<vizir::RouteKind> kind);
+
+ private:
+  void addPoint(const LatLonDeg& p);
+
+  MissionDocument* doc_;
+  MapModel* model_;
+  std::optional<RouteKind> drawKind_;
+  double newStart_s_ = 0.0;
+  int drawing_ = -1;
+  // A drag in progress: the route, its point and where the press was.
+  int dragRoute_ = -1, dragPoint_ = -1;
+  QPointF pressPos_;
+  bool dragged_ = false;
+};
+
+}  // namespace vizir::ui

@@ -1,0 +1,53 @@
+// The interactive map: paints the MapModel with paintMap, zooms with the wheel about the cursor,
+// pans by dragging empty ground (or with the middle button), reports the cursor's lat/lon and
+// hands clicks, drags and keys to the MapRouteEditor.
+#pragma once
+
+#include <QWidget>
+
+#include "ui/map/map_view.hpp"
+
+namespace vizir::ui {
+
+class MapModel;
+class MapRouteEditor;
+
+class MapWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  MapWidget(MapModel* model, MapRouteEditor* editor, QWidget* parent = nullptr);
+
+  MapView& view() { return view_; }
+  const MapView& view() const { return view_; }
+  MapModel* model() const { return model_; }
+  MapRouteEditor* editor() const { return editor_; }
+  QSize sizeHint() const override { return {720, 360}; }
+
+ signals:
+  void cursorMoved(double lat_deg, double lon_deg);
+  void cursorLeft();
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void resizeEvent(QResizeEvent*) override;
+  void wheelEvent(QWheelEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+  void contextMenuEvent(QContextMenuEvent* e) override;
+  void leaveEvent(QEvent*) override;
+
+ private:
+  void fit();
+  MapModel* model_;
+  MapRouteEditor* editor_;
+  MapView view_;
+  bool userMoved_ = false;
+  bool panning_ = false;
+  QPointF lastPos_;
+};
+
+}  // namespace vizir::ui

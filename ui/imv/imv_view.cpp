@@ -50,7 +50,7 @@ void ImvView::paintEvent(QPaintEvent*) {
     xmax = std::max(xmax, a.x_mm);
   }
   const double band_px = 12.0;
-  const QRectF area = QRectF(rect()).adjusted(50, 28, -80, -34);
+  const QRectF area = QRectF(rect()).adjusted(50, 40, -80, -34);
   const double sz = area.width() / std::max(1.0, zmax - zmin);
   const double xspan = std::max(1.0, xmax - xmin);
   auto toY = [&](double x_mm) {

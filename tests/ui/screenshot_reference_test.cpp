@@ -3,6 +3,7 @@
 // the map painter alone on a QImage (the path the CLI's picture export takes), compared with
 // map_demo.png. Regenerate both with VIZIR_UPDATE_REFERENCE=1 after an intended change, and look.
 #include <QPainter>
+#include <QPlainTextEdit>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -20,8 +21,10 @@ using namespace vizir::ui;
 
 namespace {
 const QString kRefDir = QStringLiteral(VIZIR_SOURCE_DIR "/tests/data/ui/");
-constexpr double kMaxMeanAbs = 3.0;        // of 255
-constexpr double kMaxFractionOver = 0.02;  // 2 % of the pixels may differ clearly
+// Tight: on one machine the pictures are identical (the messages' clock times are cleared);
+// a 40 s change of time moves the footprint and swath by 0.06 % of the window's pixels.
+constexpr double kMaxMeanAbs = 0.5;          // of 255
+constexpr double kMaxFractionOver = 0.0003;  // 0.03 % of the pixels may differ clearly
 }  // namespace
 
 class ScreenshotReferenceTest : public QObject {
@@ -46,11 +49,21 @@ class ScreenshotReferenceTest : public QObject {
     w.resize(1280, 800);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.messages()->clear();  // they carry clock times
     QApplication::processEvents();
     const QImage shot = w.grab().toImage();
     const QString problem = test::checkAgainstReference(shot, kRefDir + "main_window_demo.png",
                                                         kMaxMeanAbs, kMaxFractionOver);
     QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    // The tolerance sees a change of time: another footprint, swath and caption.
+    if (qEnvironmentVariableIntValue("VIZIR_UPDATE_REFERENCE") != 1) {
+      w.setMissionTime(770.0);
+      QApplication::processEvents();
+      const auto d = test::compareImages(w.grab().toImage(), QImage(kRefDir + "main_window_demo.png"));
+      qInfo("t = 770 s against the 730 s reference: mean %.3f, %.4f %% over", d.meanAbs,
+            100.0 * d.fractionOver);
+      QVERIFY(d.meanAbs > kMaxMeanAbs || d.fractionOver > kMaxFractionOver);
+    }
   }
 
   void mapPainterOnAnImage() {
@@ -75,6 +88,16 @@ class ScreenshotReferenceTest : public QObject {
     const QString problem = test::checkAgainstReference(img, kRefDir + "map_demo.png",
                                                         kMaxMeanAbs, kMaxFractionOver);
     QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    if (qEnvironmentVariableIntValue("VIZIR_UPDATE_REFERENCE") != 1) {
+      model.setTime(770.0);
+      QPainter p2(&img);
+      paintMap(p2, view, model);
+      p2.end();
+      const auto d = test::compareImages(img, QImage(kRefDir + "map_demo.png"));
+      qInfo("map at t = 770 s against the 730 s reference: mean %.3f, %.4f %% over", d.meanAbs,
+            100.0 * d.fractionOver);
+      QVERIFY(d.meanAbs > kMaxMeanAbs || d.fractionOver > kMaxFractionOver);
+    }
   }
 };
 

@@ -39,6 +39,7 @@
 #include "ui/plots/plots_panel.hpp"
 #include "ui/map/map_route_editor.hpp"
 #include "ui/map/map_widget.hpp"
+#include "ui/panels/mission_form_panel.hpp"
 #include "ui/panels/mission_summary_panel.hpp"
 #include "ui/panels/route_panel.hpp"
 #include "ui/panels/route_table.hpp"
@@ -194,6 +195,12 @@ void MainWindow::createDocks() {
             if (it) mapModel_->select(summary_->routeTable()->indexOfTopLevelItem(it));
           });
 
+  forms_ = new MissionFormPanel(doc_, this);
+  auto* formsDock = new QDockWidget(tr("Edit parameters"), this);
+  formsDock->setObjectName(QStringLiteral("parametersDock"));
+  formsDock->setWidget(forms_);
+  addDockWidget(Qt::RightDockWidgetArea, formsDock);
+
   plots_ = new PlotsPanel(this);
   auto* plotsDock = new QDockWidget(tr("Plots"), this);
   plotsDock->setObjectName(QStringLiteral("plotsDock"));
@@ -226,7 +233,8 @@ void MainWindow::createDocks() {
   // One tab group beside the map, so the window still fits 800x600 (the screenshot size of the
   // tests) and the map keeps its height; the docks can be rearranged (the layout is saved).
   tabifyDockWidget(summaryDock, routeDock);
-  tabifyDockWidget(routeDock, plotsDock);
+  tabifyDockWidget(routeDock, formsDock);
+  tabifyDockWidget(formsDock, plotsDock);
   tabifyDockWidget(plotsDock, imvDock);
   summaryDock->raise();
   resizeDocks({summaryDock, messagesDock_}, {400, 90}, Qt::Vertical);
@@ -237,6 +245,7 @@ void MainWindow::createDocks() {
   viewMenu_->addAction(t);
   viewMenu_->addAction(summaryDock->toggleViewAction());
   viewMenu_->addAction(routeDock->toggleViewAction());
+  viewMenu_->addAction(formsDock->toggleViewAction());
   viewMenu_->addAction(timeBar->toggleViewAction());
   viewMenu_->addAction(plotsDock->toggleViewAction());
   viewMenu_->addAction(imvDock->toggleViewAction());

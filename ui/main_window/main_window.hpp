@@ -1,6 +1,6 @@
 // The application window: File (New, Open, Open Recent, Save, Save As, GeoJSON import/export,
 // Quit), Edit (undo, redo), Routes (draw tools), Compute, View (docks and tool bars), Help; the
-// map in the centre; docks for the mission summary, the selected route, the plots, the IMV
+// map in the centre; docks for the mission summary, the selected route, the parameter forms, the plots, the IMV
 // heatmap, the timeline and the messages; a status bar with the file, the computation's progress and a cancel button, the
 // cursor's lat/lon and the mission time. Owns the document, its Autosaver, the computation
 // controller and the one TimeSource every view follows.
@@ -30,6 +30,7 @@ class MapModel;
 class MapRouteEditor;
 class MapWidget;
 class ImvView;
+class MissionFormPanel;
 class PlotsPanel;
 class MissionDocument;
 class RoutePanel;
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow {
   RoutePanel* routePanel() const { return routePanel_; }
   PlotsPanel* plotsPanel() const { return plots_; }
   ImvView* imvView() const { return imv_; }
+  MissionFormPanel* missionForms() const { return forms_; }
   QPlainTextEdit* messages() const { return messages_; }
   /// The tool bar's action that draws routes of `kind` (nullopt: the select tool).
   QAction* drawAction(std::optional<int> kind) const;
@@ -158,6 +160,7 @@ class MainWindow : public QMainWindow {
   TimelineWidget* timeline_ = nullptr;
   PlotsPanel* plots_ = nullptr;
   ImvView* imv_ = nullptr;
+  MissionFormPanel* forms_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancelButton_ = nullptr;
 };

@@ -1,7 +1,7 @@
 // The main window with the demo mission computed, at t = 730 s (the orthodromic route being
 // imaged), 1280x800, compared with tests/data/ui/main_window_demo.png within a tolerance; and
 // the map painter alone on a QImage (the path the CLI's picture export takes), compared with
-// map_demo.png. Regenerate both with VIZIR_UPDATE_REFERENCE=1 after an intended change, and look.
+// map_demo.png; a route out of reach is painted red. Regenerate both with VIZIR_UPDATE_REFERENCE=1 after an intended change, and look.
 #include <QPainter>
 #include <QPlainTextEdit>
 #include <QTemporaryDir>
@@ -14,6 +14,7 @@
 #include "ui/map/map_model.hpp"
 #include "ui/map/map_painter.hpp"
 #include "ui/map/map_view.hpp"
+#include "core/mission/mission_json.hpp"
 #include "ui/worker/compute_controller.hpp"
 
 using namespace vizir;
@@ -98,6 +99,29 @@ class ScreenshotReferenceTest : public QObject {
             100.0 * d.fractionOver);
       QVERIFY(d.meanAbs > kMaxMeanAbs || d.fractionOver > kMaxFractionOver);
     }
+  }
+
+  void routeOutOfReachIsRed() {
+    Mission m = loadMission(test::demoMissionPath().toStdString());
+    m.routes[1].points_deg = {{-43.5, -30.0}, {-47.4, -31.1}};  // the other side of the Earth
+    const ComputeResultPtr r = computeMission(m);
+    QVERIFY(!r->routes[1].error.empty());
+    MapModel model;
+    model.setMission(m);
+    MapView view;
+    view.setSize(QSizeF(720, 360));
+    view.fitWorld();
+    auto colourAt = [&](const LatLonDeg& p) {
+      QImage img(720, 360, QImage::Format_RGB32);
+      QPainter painter(&img);
+      paintMap(painter, view, model);
+      painter.end();
+      return img.pixelColor(view.toScreen(p.lat_deg, p.lon_deg).toPoint());
+    };
+    const LatLonDeg a = m.routes[1].points_deg[0];
+    QCOMPARE(colourAt(a), QColor(255, 210, 40));  // before any computation: the route colour
+    model.setResult(r);
+    QCOMPARE(colourAt(a), QColor(230, 40, 40));  // out of reach: red
   }
 };
 

@@ -213,8 +213,10 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
     const RouteSpec& spec = m.mission().routes[k];
     const std::vector<LatLonDeg> pts = m.pointsOf(k);
     if (pts.empty()) continue;
-    // Red when the last computation of this very mission found no guidance for the route.
-    const bool bad = r && k < static_cast<int>(r->routes.size()) && !r->routes[k].error.empty();
+    // Red when the last computation found no guidance for the route (while the route list is
+    // the one computed: after an insertion the indices wait for the recomputation).
+    const bool bad = r && r->mission.routes.size() == m.mission().routes.size() &&
+                     k < static_cast<int>(r->routes.size()) && !r->routes[k].error.empty();
     const bool sel = k == m.selectedRoute();
     const QColor c = bad ? kRouteBad : (sel ? kSelected : kRoute);
     Unwrapped u = unwrapGeo(v, pts);

@@ -33,7 +33,7 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Threads REQUIRED)
 
 if(VIZIR_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test OpenGL Concurrent
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Test OpenGL Concurrent
                3DCore 3DRender 3DExtras)
   set(CMAKE_AUTOMOC ON)
 endif()

@@ -6,6 +6,7 @@
 
 #include "core/earth/constants.hpp"
 #include "core/guidance/area_strips.hpp"
+#include "core/guidance/optimal/optimal_path_law.hpp"
 #include "core/guidance/route_following_law.hpp"
 #include "core/guidance/stereo_pair.hpp"
 #include "core/route/geodesic_route.hpp"
@@ -20,11 +21,6 @@ SlewEnd endOf(const RouteGuidance& r) { return {r.t1_s, r.track.at(r.t1_s)}; }
 
 SlewEnd startOf(const RouteGuidance& r) { return {r.t0_s, r.track.at(r.t0_s)}; }
 
-void requireRouteFollowing(const RouteSpec& spec) {
-  if (spec.law != LawKind::RouteFollowing)
-    throw InputError("law 'optimal' for this route kind is not implemented in this build");
-}
-
 }  // namespace
 
 RouteGuidance buildPathSegment(const SegmentContext& ctx, int route_index,
@@ -36,8 +32,14 @@ RouteGuidance buildPathSegment(const SegmentContext& ctx, int route_index,
   rg.name = spec.name;
   rg.reference_array = spec.reference_array;
   rg.t0_s = t0_s;
-  auto law = std::make_shared<RouteFollowingLaw>(ctx.env, *curve, t0_s, max_duration_s,
-                                                 ctx.mission.spacecraft.max_off_nadir_deg * kDegToRad);
+  const double off_nadir = ctx.mission.spacecraft.max_off_nadir_deg * kDegToRad;
+  // route_following (000 §2) or optimal: the same centre line and speed, the yaw minimising
+  // the reference array's edge residuals (002 eq 5.1).
+  std::shared_ptr<RouteFollowingLaw> law =
+      spec.law == LawKind::Optimal
+          ? std::make_shared<OptimalPathLaw>(ctx.env, *curve, t0_s, max_duration_s, off_nadir,
+                                             spec.reference_array, curve->height_m())
+          : std::make_shared<RouteFollowingLaw>(ctx.env, *curve, t0_s, max_duration_s, off_nadir);
   rg.t1_s = law->endTime_s();
   rg.curve = curve;
   rg.height_m = curve->height_m();
@@ -85,7 +87,6 @@ bool appendAfterSlew(const SegmentContext& ctx, std::vector<RouteGuidance>& out,
 
 std::vector<RouteGuidance> buildLegs(const SegmentContext& ctx, int k) {
   const RouteSpec& spec = ctx.mission.routes.at(k);
-  requireRouteFollowing(spec);
   const Ellipsoid& earth = ctx.env.ellipsoid();
   auto leg = [&](size_t i) {
     const LatLonDeg& a = spec.points_deg[i];
@@ -116,7 +117,6 @@ std::vector<RouteGuidance> buildLegs(const SegmentContext& ctx, int k) {
 
 std::vector<RouteGuidance> buildCurve(const SegmentContext& ctx, int k) {
   const RouteSpec& spec = ctx.mission.routes.at(k);
-  requireRouteFollowing(spec);
   const Mission& m = ctx.mission;
   auto curve = SplineRoute::fromDegrees(ctx.env.ellipsoid(), spec.points_deg, spec.height_m);
   // 000 eq 12, with rho the spacecraft's height over the route's start (its nearest sight).

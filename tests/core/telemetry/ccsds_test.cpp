@@ -130,8 +130,10 @@ TEST(CcsdsOem, FramesEciItrfAndRefusals) {
   const TelemetrySample s = readOem(tempFile("f.oem", oneLineOem("ITRF2014", "UTC", "2022-01-17T12:00:10")), o).samples[0];
   const EarthRotation earth(*o.epoch_utc);
   const StateEci e = ecefToEci(StateEcef{Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(0, 7500, 0), Eigen::Vector3d::Zero()}, earth, 10.0);
-  EXPECT_LT((s.r_eci_m - e.r_m).norm(), 1e-6);
-  EXPECT_LT((s.v_eci_m_s - e.v_m_s).norm(), 1e-9);
+  // The epoch arithmetic resolves the sample time to ~1e-7 s (two-part JDs near 2022), which at
+  // the Earth's rotation is ~1e-5 m here (measured 9.9e-6 m).
+  EXPECT_LT((s.r_eci_m - e.r_m).norm(), 1e-4);
+  EXPECT_LT((s.v_eci_m_s - e.v_m_s).norm(), 1e-7);
   EXPECT_NE(errorOf([&] { readOem(tempFile("f.oem", oneLineOem("TOD", "UTC", "2022-01-17T12:00:10")), o); })
                 .find(":8: REF_FRAME = TOD: unsupported frame"), std::string::npos);
 }

@@ -12,9 +12,8 @@
 #pragma once
 
 #include <optional>
-#include <vector>
 
-#include "core/guidance/attitude_law.hpp"
+#include "core/guidance/rate_law.hpp"
 #include "core/guidance/guidance_environment.hpp"
 #include "core/guidance/program_angles.hpp"
 
@@ -32,22 +31,15 @@ Eigen::Quaterniond trackStartAttitude(const GuidanceEnvironment& env, const Spac
                                       std::optional<double> yaw_rad,
                                       VerticalKind vertical = VerticalKind::Geocentric);
 
-class AlignmentLaw : public AttitudeLaw {
+class AlignmentLaw : public RateLaw {
  public:
   AlignmentLaw(const GuidanceEnvironment& env, const Eigen::Quaterniond& q_start_cam_from_ecef,
                int reference_array, double t0_s, double t1_s, double step_s = 0.25);
-  Eigen::Quaterniond q_cam_from_ecef(double t_s) const override;
-  double validFrom_s() const override { return t_first_; }
-  double validTo_s() const override { return t_first_ + step_s_ * (nodes_.size() - 1); }
-  Eigen::Vector3d rate(double t_s, const Eigen::Quaterniond& q_cam_from_ecef) const;
+  Eigen::Vector3d rate(double t_s, const Eigen::Quaterniond& q_cam_from_ecef) const override;
 
  private:
-  Eigen::Vector4d rk4Step(double t, const Eigen::Vector4d& q, double h) const;
   const GuidanceEnvironment& env_;
   int reference_array_;
-  double step_s_;
-  double t_first_;
-  std::vector<Eigen::Vector4d> nodes_;  ///< q at t_first_ + k step_s_
 };
 
 }  // namespace vizir

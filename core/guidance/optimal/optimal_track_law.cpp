@@ -28,7 +28,7 @@ Eigen::Vector4d startAttitude(const SpacecraftSample& s, double pitch, double ro
 OptimalTrackLaw::OptimalTrackLaw(const GuidanceEnvironment& env, double pitch, double roll,
                                  std::optional<double> yaw, int reference_array, double t0_s,
                                  double t1_s, double step_s, double short_route_s)
-    : env_(env), reference_array_(reference_array), step_s_(step_s) {
+    : RateLaw(step_s), env_(env), reference_array_(reference_array) {
   const SpacecraftSample s0 = env.at(t0_s);
   t_fix_ = t0_s;
   if (yaw) {
@@ -68,24 +68,6 @@ OptimalTrackLaw::OptimalTrackLaw(const GuidanceEnvironment& env, double pitch, d
   buildNodes(t0_s, t1_s, startAttitude(s0, pitch, roll, start_yaw_));
 }
 
-void OptimalTrackLaw::buildNodes(double t0_s, double t1_s, const Eigen::Vector4d& q0) {
-  nodes_.clear();
-  const int n_after = static_cast<int>(std::ceil((t1_s - t0_s + 4 * kStencilStep_s) / step_s_)) + 1;
-  t_first_ = t0_s - step_s_;
-  nodes_.push_back(rk4Step(t0_s, q0, -step_s_));
-  nodes_.push_back(q0);
-  for (int k = 0; k < n_after; ++k)
-    nodes_.push_back(rk4Step(t0_s + k * step_s_, nodes_.back(), step_s_));
-}
-
-Eigen::Vector4d OptimalTrackLaw::integrate(double t0, const Eigen::Vector4d& q0, double t1) const {
-  Eigen::Vector4d q = q0;
-  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(t1 - t0) / step_s_)));
-  const double h = (t1 - t0) / n;
-  for (int k = 0; k < n; ++k) q = rk4Step(t0 + k * h, q, h);
-  return q;
-}
-
 Eigen::Vector3d OptimalTrackLaw::rate(double t_s, const Eigen::Quaterniond& q) const {
   const SpacecraftSample s = env_.at(t_s);
   const EdgeProblem p{&env_.ellipsoid(), &env_.camera(), s.ecef.r_m, s.ecef.v_m_s,
@@ -93,26 +75,6 @@ Eigen::Vector3d OptimalTrackLaw::rate(double t_s, const Eigen::Quaterniond& q) c
   const auto fit = edgeOptimalRate(p, q.toRotationMatrix());
   if (!fit) noSight(t_s);
   return fit->w_cam_ecef_rad_s;
-}
-
-Eigen::Vector4d OptimalTrackLaw::rk4Step(double t, const Eigen::Vector4d& q, double h) const {
-  auto f = [&](double tt, const Eigen::Vector4d& qq) {
-    const Eigen::Vector4d qn = qq.normalized();
-    return quatRateFromAngularVelocity(qn, rate(tt, fromWxyz(qn)));
-  };
-  const Eigen::Vector4d k1 = f(t, q);
-  const Eigen::Vector4d k2 = f(t + h / 2, q + h / 2 * k1);
-  const Eigen::Vector4d k3 = f(t + h / 2, q + h / 2 * k2);
-  const Eigen::Vector4d k4 = f(t + h, q + h * k3);
-  return (q + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)).normalized();
-}
-
-Eigen::Quaterniond OptimalTrackLaw::q_cam_from_ecef(double t_s) const {
-  const double u = (t_s - t_first_) / step_s_;
-  const long k = std::clamp<long>(static_cast<long>(std::floor(u)), 0, nodes_.size() - 2);
-  const double tk = t_first_ + k * step_s_;
-  if (t_s == tk) return fromWxyz(nodes_[k]);
-  return fromWxyz(rk4Step(tk, nodes_[k], t_s - tk));
 }
 
 }  // namespace vizir

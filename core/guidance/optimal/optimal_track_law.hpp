@@ -1,7 +1,6 @@
 // Seed 002 §5 for a free scan ("track" route, law `optimal`): at every instant the camera rate
 // is the exact optimum of eq 5.1 at the current attitude (edge_optimum.hpp, the exact form of
-// eqs 5.7-5.10), and the attitude is integrated from it as AlignmentLaw does (RK4 at `step_s`,
-// dq/dt = -1/2 (0, w) q, normalised; dense output by one RK4 step from the previous node).
+// eqs 5.7-5.10), and the attitude is integrated from it (rate_law.hpp, as AlignmentLaw).
 // The yaw is chosen once (002 §5.3): optimal at the start for routes up to `short_route_s`
 // (10 s: the residual of a yaw fixed at one instant grows about linearly away from it, by up to
 // 0.01 mm/s per s in the seed's setting), else optimal at the middle of the route, the initial yaw then found by integrating to the
@@ -13,38 +12,29 @@
 #include <optional>
 #include <vector>
 
-#include "core/guidance/attitude_law.hpp"
+#include "core/guidance/rate_law.hpp"
 #include "core/guidance/guidance_environment.hpp"
 
 namespace vizir {
 
 constexpr double kShortRoute_s = 10.0;
 
-class OptimalTrackLaw : public AttitudeLaw {
+class OptimalTrackLaw : public RateLaw {
  public:
   OptimalTrackLaw(const GuidanceEnvironment& env, double pitch_rad, double roll_rad,
                   std::optional<double> yaw_rad, int reference_array, double t0_s, double t1_s,
                   double step_s = 0.25, double short_route_s = kShortRoute_s);
-  Eigen::Quaterniond q_cam_from_ecef(double t_s) const override;
-  double validFrom_s() const override { return t_first_; }
-  double validTo_s() const override { return t_first_ + step_s_ * (nodes_.size() - 1); }
   /// The exact optimal rate at (t, q); throws NoSolutionError if an edge's sight misses.
-  Eigen::Vector3d rate(double t_s, const Eigen::Quaterniond& q_cam_from_ecef) const;
+  Eigen::Vector3d rate(double t_s, const Eigen::Quaterniond& q_cam_from_ecef) const override;
   /// Time at which the yaw was made optimal (start or middle) and the start yaw (program psi).
   double yawFixTime_s() const { return t_fix_; }
   double startYaw_rad() const { return start_yaw_; }
 
  private:
-  Eigen::Vector4d rk4Step(double t, const Eigen::Vector4d& q, double h) const;
-  Eigen::Vector4d integrate(double t0, const Eigen::Vector4d& q0, double t1) const;
-  void buildNodes(double t0_s, double t1_s, const Eigen::Vector4d& q0);
   const GuidanceEnvironment& env_;
   int reference_array_;
-  double step_s_;
-  double t_first_ = 0.0;
   double t_fix_ = 0.0;
   double start_yaw_ = 0.0;
-  std::vector<Eigen::Vector4d> nodes_;
 };
 
 }  // namespace vizir

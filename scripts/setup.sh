@@ -36,6 +36,9 @@ fi
 
 [ "$build" = 1 ] || exit 0
 builddir=build
-cmake -S . -B "$builddir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIZIR_GUI="$gui" \
-      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
+# Release: -O2 without debug info compiles faster; with CCACHE_BASEDIR the compiler cache is
+# shared between clones of the repository (paths are hashed relative to it).
+export CCACHE_BASEDIR="$PWD"
+cmake -S . -B "$builddir" -G Ninja -DCMAKE_BUILD_TYPE="${VIZIR_BUILD_TYPE:-Release}" \
+      -DVIZIR_GUI="$gui" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
 cmake --build "$builddir" -j "$(nproc)"

@@ -9,6 +9,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/sim_csv.hpp"
+#include "core/simulation/route_simulation.hpp"
 #include "core/simulation/sim_summary.hpp"
 
 namespace vizir::cli {
@@ -29,17 +30,15 @@ int runSimulate(const std::vector<std::string>& argv) {
   const Progress progress = terminalProgress("simulate");
   const auto plan = GuidancePlan::compute(mission, goptions, progress);
   std::vector<RouteSimulation> sims;
-  for (const RouteGuidance& route : plan->routes()) {
-    try {
-      sims.push_back(simulateRoute(mission, *plan, route, options, progress));
-    } catch (const NoSolutionError&) {
-      throw;
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      if (options.output_step_s && what.find("output step") != std::string::npos)
-        throw InputError("option --step: " + what);
-      throw;
-    }
+  try {
+    sims = simulatePlan(mission, *plan, options, progress);
+  } catch (const NoSolutionError&) {
+    throw;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (options.output_step_s && what.find("output step") != std::string::npos)
+      throw InputError("option --step: " + what);
+    throw;
   }
   AtomicOutputFile out(out_path);
   writeCsvHeader(out.stream(), simCsvColumns());
@@ -61,14 +60,18 @@ const CommandRegistration kSimulate{Command{
     "       vizir-cli simulate SCENARIO --monte-carlo N [--seed S] [--shard i/n]\n"
     "                          [--out runs.csv] [--summary percentiles.json] [spreads]\n\n"
     "Simulates the attitude control loop (seed 000: rigid body, wheels or ideal torquer, PD\n"
-    "Lyapunov controller, disturbances) along each route's guidance. Each route is simulated\n"
-    "over its own span, starting at its start from simulation.initial_*_error (slews between\n"
-    "routes are not simulated yet). Before running, the torque the guidance needs is checked\n"
+    "Lyapunov controller, disturbances) along the guidance: one loop from the first route's\n"
+    "start to the last route's end through the slews between routes, from\n"
+    "simulation.initial_*_error at the start (--route N: that route alone, from its start).\n"
+    "Before running, the torque each route's guidance needs is checked\n"
     "against the actuators: a route they can never follow is an error (exit 2) naming the time.\n"
-    "sim.csv has the columns of guidance.csv with the simulated attitude, then torques,\n"
-    "disturbances, wheel momentum, pointing and IMV errors (README). --step S: output every S\n"
+    "sim.csv has the columns of guidance.csv with the simulated attitude (route -1 on slews),\n"
+    "then torques, disturbances, wheel momentum, pointing (geodesic distance on the ellipsoid)\n"
+    "and IMV errors (README). --step S: output every S\n"
     "seconds, a multiple of controller.period_s (default: the period). --summary writes the\n"
-    "figures of interfaces.md beside the analytic bounds and estimates of 000 §3.3-3.5.\n\n"
+    "figures of interfaces.md beside the analytic bounds and estimates of 000 §3.3-3.5: maxima\n"
+    "over the imaging routes (slews excluded), saturated_fraction over the whole simulated time\n"
+    "(slews included), and one entry per route and slew.\n\n"
     + monteCarloUsage(),
     runSimulate}};
 

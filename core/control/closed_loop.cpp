@@ -199,6 +199,8 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
           body_.angular_acceleration(x.w_body_eci_rad_s, hb, sample.disturbance_total_N_m + sample.torque_applied_N_m);
     }
     if (last) {
+      if (options_.on_control_instant)
+        options_.on_control_instant({t, 0.0, u.error.angle_rad, u.error.w_rel_body_rad_s.norm(), saturated});
       sample.saturated = saturated;
       result.samples.push_back(std::move(sample));
       break;
@@ -239,6 +241,8 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
     t = t_end;
     saturated = saturated || momentum_limited;
     if (saturated) ++saturated_periods;
+    if (options_.on_control_instant)
+      options_.on_control_instant({t_start, t_end - t_start, u.error.angle_rad, u.error.w_rel_body_rad_s.norm(), saturated});
     ++sum.control_periods;
     if (record) {
       sample.saturated = saturated;

@@ -29,6 +29,16 @@
 
 namespace vizir {
 
+/// What the loop knows at one control instant t_k, for per-interval figures: the errors at t_k,
+/// and whether the period [t_k, t_k + duration_s] saturated (duration 0 at the final instant).
+struct ControlInstant {
+  double t_s = 0.0;
+  double duration_s = 0.0;
+  double attitude_error_rad = 0.0;
+  double rate_error_rad_s = 0.0;
+  bool saturated = false;
+};
+
 struct ClosedLoopOptions {
   /// Initial error: the body is the reference turned by this rotation vector (deg; see
   /// AttitudeError), and its rate is A omega_ref + this (deg/s, body axes). Unset: taken from
@@ -43,6 +53,7 @@ struct ClosedLoopOptions {
   double wheel_friction_1_s = 0.0;        ///< viscous friction of every wheel (1/s)
   double atmosphere_density_scale = 1.0;  ///< multiplies the model density (Monte Carlo)
   std::function<void(double fraction_done)> progress;
+  std::function<void(const ControlInstant&)> on_control_instant;  ///< every control instant
   const std::atomic<bool>* cancel = nullptr;
 };
 

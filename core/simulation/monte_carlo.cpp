@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/earth/constants.hpp"
+#include "core/simulation/mission_figures.hpp"
 #include "core/simulation/route_simulation.hpp"
 #include "core/util/errors.hpp"
 
@@ -65,14 +66,11 @@ MonteCarloRun oneRun(const Mission& base, const GuidancePlan& plan, const MonteC
   o.atmosphere_density_scale = run.density_scale;
   run.figures.assign(monteCarloFigureNames().size(), 0.0);
   try {
-    for (const RouteGuidance& route : plan.routes()) {
-      const RouteSimulation s = simulateRoute(m, plan, route, o, Progress{{}, progress.cancel});
-      const SimFigures& f = s.figures;
-      const double v[] = {f.max_pointing_error_m, f.max_imv_long_error_m_s * 1e3, f.max_imv_trans_error_m_s * 1e3,
-                          f.max_smear_px, f.max_attitude_error_rad * kRadToDeg * 3600.0,
-                          f.max_rate_error_rad_s * kRadToDeg, f.saturated_fraction};
-      for (size_t i = 0; i < run.figures.size(); ++i) run.figures[i] = std::max(run.figures[i], v[i]);
-    }
+    const SimFigures f = missionFigures(simulatePlan(m, plan, o, Progress{{}, progress.cancel}));
+    const double v[] = {f.max_pointing_error_m, f.max_imv_long_error_m_s * 1e3, f.max_imv_trans_error_m_s * 1e3,
+                        f.max_smear_px, f.max_attitude_error_rad * kRadToDeg * 3600.0,
+                        f.max_rate_error_rad_s * kRadToDeg, f.saturated_fraction};
+    for (size_t i = 0; i < run.figures.size(); ++i) run.figures[i] = v[i];
     run.ok = true;
   } catch (const Cancelled&) {
     throw;

@@ -7,8 +7,9 @@
 //     plus attitude_error_deg N(0, 1) and rate_error_deg_s N(0, 1);
 //   - the atmosphere density: the model's times exp(density_log_sigma N(0, 1)) (log-normal).
 // N(0, 1) from the Box-Muller transform on a splitmix64 stream: the same numbers on every
-// platform and compiler (std::normal_distribution is not portable). Every route of the plan
-// is simulated (figures only); a run's figures are the worst over its routes. A run whose draw is
+// platform and compiler (std::normal_distribution is not portable). The whole plan is simulated
+// in one loop through the slews (figures only, simulatePlan); a run's figures are
+// missionFigures(): maxima over the imaging routes, saturated_fraction over all the time. A run whose draw is
 // not physical (J - dJ not a valid inertia) or whose simulation has no answer is recorded as
 // failed with its message, and left out of the percentiles.
 #pragma once

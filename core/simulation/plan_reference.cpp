@@ -33,6 +33,19 @@ ReferenceAttitudeFn routeReference(const GuidancePlan& plan, const RouteGuidance
   };
 }
 
+size_t stretchIndexAt(const std::vector<const RouteGuidance*>& stretches, double t_s) {
+  const auto after = std::upper_bound(stretches.begin(), stretches.end(), t_s,
+                                      [](double t, const RouteGuidance* r) { return t < r->t0_s; });
+  return after == stretches.begin() ? 0 : static_cast<size_t>(after - stretches.begin()) - 1;
+}
+
+ReferenceAttitudeFn planReference(const GuidancePlan& plan, std::vector<const RouteGuidance*> stretches,
+                                  const Eigen::Quaterniond& q_cam_from_body) {
+  return [&plan, stretches = std::move(stretches), q_cam_from_body](double t_s) {
+    return routeReferenceAt(plan, *stretches[stretchIndexAt(stretches, t_s)], q_cam_from_body, t_s);
+  };
+}
+
 OrbitEnvironmentFn planEnvironment(const GuidancePlan& plan) {
   const GuidanceEnvironment& env = plan.environment();
   return [&env](double t_s) {

@@ -5,14 +5,16 @@
 // q_cam_from_body (constant, so rates and accelerations rotate the same way):
 //   q_body_from_eci = q_cam_from_body^-1 (x) q_cam_from_eci,
 //   w_body_eci = R_body_from_cam w_cam_eci,   eps_body_eci = R_body_from_cam eps_cam_eci.
-// For now a reference exists only on a route's span (slews between routes are being written on
-// another branch): simulateRoute() runs each route separately from the scenario's initial errors.
-// Once slews exist, a plan-wide ReferenceAttitudeFn (routes and slews joined by time) drops in
-// here beside routeReference() with the same signature, and one ClosedLoop::run covers the plan.
+// Over several stretches (routes and the slews joining them, GuidancePlan::routes() in time
+// order), planReference() follows the stretch covering t: at a join, shared by the stretch that
+// ends and the one that starts, the one that starts (the slews match attitude, rate and
+// acceleration there, core/guidance/slew.hpp, so the choice does not change the reference).
 //
 // Environment: the plan's ephemeris (r, v in ECI) and Earth rotation (R_ecef_from_eci), nothing
 // else: the disturbance code only needs these.
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -32,6 +34,14 @@ ReferenceAttitudeFn routeReference(const GuidancePlan& plan, const RouteGuidance
 /// Reference at one time (what routeReference's function returns).
 ReferenceAttitude routeReferenceAt(const GuidancePlan& plan, const RouteGuidance& route,
                                    const Eigen::Quaterniond& q_cam_from_body, double t_s);
+
+/// Index into `stretches` (time order, non-empty) of the one covering t: the last whose t0_s <= t
+/// (the first before the start, the last after the end).
+size_t stretchIndexAt(const std::vector<const RouteGuidance*>& stretches, double t_s);
+
+/// Reference over the stretches' whole span; `plan` and the stretches must outlive the function.
+ReferenceAttitudeFn planReference(const GuidancePlan& plan, std::vector<const RouteGuidance*> stretches,
+                                  const Eigen::Quaterniond& q_cam_from_body);
 
 /// Orbit environment from the plan's ephemeris and Earth rotation.
 OrbitEnvironmentFn planEnvironment(const GuidancePlan& plan);

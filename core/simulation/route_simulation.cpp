@@ -4,10 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include <GeographicLib/Geodesic.hpp>
+
+#include "core/earth/constants.hpp"
 #include "core/earth/ray_ellipsoid.hpp"
 #include "core/frames/eci_ecef.hpp"
 #include "core/imaging/sight.hpp"
 #include "core/simulation/plan_reference.hpp"
+#include "core/util/errors.hpp"
 
 namespace vizir {
 namespace {
@@ -19,8 +23,8 @@ ImageVelocity minus(const ImageVelocity& a, const ImageVelocity& b) {
 }
 
 // The actual camera state of one closed-loop sample, in guidance.csv's terms.
-SimRow actualRow(const GuidancePlan& plan, const RouteGuidance& route, const Eigen::Quaterniond& q_cam_from_body,
-                 const ClosedLoopSample& s) {
+SimRow actualRow(const GuidancePlan& plan, const GeographicLib::Geodesic& geodesic, const RouteGuidance& route,
+                 const Eigen::Quaterniond& q_cam_from_body, const ClosedLoopSample& s) {
   const GuidanceEnvironment& env = plan.environment();
   const SpacecraftSample sc = env.at(s.t_s);
   const Eigen::Matrix3d R_cam_from_body = q_cam_from_body.toRotationMatrix();
@@ -47,7 +51,15 @@ SimRow actualRow(const GuidancePlan& plan, const RouteGuidance& route, const Eig
   if (hit.hit == RayHit::Hit) {
     a.target = earth.toGeodetic(hit.point_ecef_m);
     a.range_m = hit.range_m;
-    row.pointing_error_m = (hit.point_ecef_m - earth.toEcef_m(g.target)).norm();
+    // The guidance has a target on a curve route, or where its boresight hits (range set).
+    if (route.curve || g.range_m > 0.0) {
+      double s12_m = 0.0;
+      geodesic.Inverse(g.target.lat_rad * kRadToDeg, g.target.lon_rad * kRadToDeg, a.target.lat_rad * kRadToDeg,
+                       a.target.lon_rad * kRadToDeg, s12_m);
+      row.pointing_error_m = s12_m;
+    } else {
+      row.pointing_error_m = kNaN;
+    }
   } else {
     a.target = {kNaN, kNaN, kNaN};
     a.range_m = kNaN;
@@ -90,48 +102,95 @@ void accumulate(SimFigures& f, const SimRow& r, long* missed) {
   f.max_wheel_momentum_N_m_s = std::max(f.max_wheel_momentum_N_m_s, h);
 }
 
+// Splits the period [c.t_s, c.t_s + c.duration_s] among the stretches it overlaps.
+struct StretchClock {
+  double duration_s = 0.0, saturated_s = 0.0;
+};
+
 }  // namespace
 
-RouteSimulation simulateRoute(const Mission& mission, const GuidancePlan& plan, const RouteGuidance& route,
-                              const SimulationOptions& options, const Progress& progress) {
-  RouteSimulation out;
-  out.route_index = route.route_index;
-  out.name = route.name;
-  out.t0_s = route.t0_s;
-  out.t1_s = route.t1_s;
-  out.analysis = analyseRoute(mission, plan, route);
-  if (options.check_actuators) checkActuatorsCanFollow(out.analysis, route);
+std::vector<RouteSimulation> simulateStretches(const Mission& mission, const GuidancePlan& plan,
+                                               const std::vector<const RouteGuidance*>& stretches,
+                                               const SimulationOptions& options, const Progress& progress) {
+  if (stretches.empty()) throw InputError("simulation: no route to simulate");
+  std::vector<RouteSimulation> out(stretches.size());
+  for (size_t i = 0; i < stretches.size(); ++i) {
+    const RouteGuidance& r = *stretches[i];
+    if (i > 0 && std::abs(r.t0_s - stretches[i - 1]->t1_s) > 1e-6)
+      throw InputError("simulation: stretch '" + r.name + "' does not start where the previous one ends");
+    RouteSimulation& s = out[i];
+    s.route_index = r.route_index;
+    s.name = r.name;
+    s.t0_s = r.t0_s;
+    s.t1_s = r.t1_s;
+    if (s.slew()) continue;
+    s.analysis = analyseRoute(mission, plan, r);
+    if (options.check_actuators) checkActuatorsCanFollow(s.analysis, r);
+  }
 
   const Eigen::Quaterniond q_cam_from_body = cameraFromBody(mission.camera);
+  std::vector<StretchClock> clocks(stretches.size());
   ClosedLoopOptions lo;
   lo.initial_attitude_error_deg = options.initial_attitude_error_deg;
   lo.initial_rate_error_deg_s = options.initial_rate_error_deg_s;
   lo.output_step_s = options.output_step_s;
   lo.atmosphere_density_scale = options.atmosphere_density_scale;
-  const std::string stage = "simulation of route " + std::to_string(route.route_index);
+  const std::string stage = stretches.size() == 1 && !out[0].slew()
+                                ? "simulation of route " + std::to_string(out[0].route_index)
+                                : std::string("simulation");
   lo.progress = [&](double f) {
     if (progress.report) progress.report(0.9 * f, stage);
   };
   lo.cancel = progress.cancel;
+  lo.on_control_instant = [&](const ControlInstant& c) {
+    size_t i = stretchIndexAt(stretches, c.t_s);
+    SimFigures& f = out[i].figures;
+    f.max_attitude_error_rad = std::max(f.max_attitude_error_rad, c.attitude_error_rad);
+    f.max_rate_error_rad_s = std::max(f.max_rate_error_rad_s, c.rate_error_rad_s);
+    const double te = c.t_s + c.duration_s;
+    for (; i < stretches.size() && (i == 0 || stretches[i]->t0_s < te); ++i) {
+      const double lo_s = i == 0 ? c.t_s : std::max(c.t_s, stretches[i]->t0_s);
+      const double hi_s = i + 1 == stretches.size() ? te : std::min(te, stretches[i]->t1_s);
+      if (hi_s <= lo_s) continue;
+      clocks[i].duration_s += hi_s - lo_s;
+      if (c.saturated) clocks[i].saturated_s += hi_s - lo_s;
+    }
+  };
   const ClosedLoop loop(mission.spacecraft, mission.controller, mission.disturbances, mission.simulation,
-                        routeReference(plan, route, q_cam_from_body), planEnvironment(plan), lo);
-  const ClosedLoopResult result = loop.run(route.t0_s, route.t1_s);
+                        planReference(plan, stretches, q_cam_from_body), planEnvironment(plan), lo);
+  const ClosedLoopResult result = loop.run(stretches.front()->t0_s, stretches.back()->t1_s);
   if (result.cancelled) throw Cancelled();
 
-  SimFigures& f = out.figures;
-  f.max_attitude_error_rad = result.summary.max_attitude_error_rad;
-  f.max_rate_error_rad_s = result.summary.max_rate_error_rad_s;
-  f.saturated_fraction = result.summary.saturated_fraction;
-  long missed = 0;
-  if (options.keep_rows) out.rows.reserve(result.samples.size());
-  for (size_t i = 0; i < result.samples.size(); ++i) {
-    if (i % 256 == 0) progress(0.9 + 0.1 * double(i) / double(result.samples.size()), stage);
-    SimRow row = actualRow(plan, route, q_cam_from_body, result.samples[i]);
-    accumulate(f, row, &missed);
-    if (options.keep_rows) out.rows.push_back(std::move(row));
+  const Ellipsoid& earth = plan.environment().ellipsoid();
+  const GeographicLib::Geodesic geodesic(earth.a_m(), earth.f());
+  std::vector<long> missed(stretches.size(), 0), rows(stretches.size(), 0);
+  for (size_t k = 0; k < result.samples.size(); ++k) {
+    if (k % 256 == 0) progress(0.9 + 0.1 * double(k) / double(result.samples.size()), stage);
+    const ClosedLoopSample& sample = result.samples[k];
+    const size_t i = stretchIndexAt(stretches, sample.t_s);
+    SimRow row = actualRow(plan, geodesic, *stretches[i], q_cam_from_body, sample);
+    accumulate(out[i].figures, row, &missed[i]);
+    ++rows[i];
+    if (options.keep_rows) out[i].rows.push_back(std::move(row));
   }
-  f.boresight_missed_fraction = result.samples.empty() ? 0.0 : double(missed) / double(result.samples.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    SimFigures& f = out[i].figures;
+    f.saturated_fraction = clocks[i].duration_s > 0.0 ? clocks[i].saturated_s / clocks[i].duration_s : 0.0;
+    f.boresight_missed_fraction = rows[i] > 0 ? double(missed[i]) / double(rows[i]) : 0.0;
+  }
   return out;
+}
+
+std::vector<RouteSimulation> simulatePlan(const Mission& mission, const GuidancePlan& plan,
+                                          const SimulationOptions& options, const Progress& progress) {
+  std::vector<const RouteGuidance*> stretches;
+  for (const RouteGuidance& r : plan.routes()) stretches.push_back(&r);
+  return simulateStretches(mission, plan, stretches, options, progress);
+}
+
+RouteSimulation simulateRoute(const Mission& mission, const GuidancePlan& plan, const RouteGuidance& route,
+                              const SimulationOptions& options, const Progress& progress) {
+  return std::move(simulateStretches(mission, plan, {&route}, options, progress).front());
 }
 
 }  // namespace vizir

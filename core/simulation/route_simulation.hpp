@@ -1,16 +1,24 @@
-// The closed-loop simulation of one route along its guidance (issue 5): ClosedLoop
+// The closed-loop simulation along the guidance (issue 5): ClosedLoop
 // (core/control/closed_loop.hpp) with the reference and environment of the plan
-// (plan_reference.hpp), started at the route's start from the scenario's initial errors
-// (simulation.initial_attitude_error_deg / initial_rate_error_deg_s), then every output row
-// turned into what the camera sees:
+// (plan_reference.hpp). simulatePlan() runs ONE loop from the first stretch's start to the last
+// one's end, through the slews between routes (the reference follows the stretch covering t),
+// with the scenario's initial errors (simulation.initial_attitude_error_deg /
+// initial_rate_error_deg_s) applied once at the start: a route after a slew starts from the
+// errors the loop carried through the slew. Every output row is then turned into what the camera
+// sees, on the stretch covering its time:
 //   - the actual attitude, rate and acceleration in camera axes (through the mount), relative to
-//     ECI and ECEF, in a GuidanceSample so that sim.csv has guidance.csv's columns;
+//     ECI and ECEF, in a GuidanceSample so that sim.csv has guidance.csv's columns (route -1 on
+//     slews);
 //   - the actual boresight's ground point: the ray from the spacecraft along camera +Z
 //     intersected with the ellipsoid raised by the route height (core/earth/ray_ellipsoid.hpp);
-//     pointing_error_m is its distance (straight line, ECEF) from the guidance target;
+//     pointing_error_m is the geodesic distance on the ellipsoid (GeographicLib Geodesic
+//     Inverse) between its geodetic foot point and the guidance target's;
 //   - the actual residual IMV at the reference array's centre and edges (exact IMV of the actual
 //     attitude and rate, core/imaging/sight.hpp) and the IMV error = actual - guidance there.
-// A boresight that misses the Earth gives no ground point: those fields are NaN (empty in CSV).
+// A boresight (actual, or on a slew the guidance's) that misses the Earth gives no ground point:
+// those fields are NaN (empty in CSV). Figures are kept per stretch; mission_figures.hpp combines
+// them. The route analysis (000 §3.3-3.5) and the actuator check are made for imaging stretches
+// only: slews are planned within the torque limit (core/guidance/slew.hpp).
 #pragma once
 
 #include <optional>
@@ -41,7 +49,7 @@ struct SimRow {
   double smear_px = 0.0;  ///< of the largest actual residual IMV at the array's centre and edges
 };
 
-/// Simulated maxima of one route (over its rows; attitude/rate over every control instant).
+/// Simulated maxima of one stretch (over its rows; attitude/rate over every control instant).
 struct SimFigures {
   double max_pointing_error_m = 0.0;
   double max_imv_long_error_m_s = 0.0;   ///< |dVx| at the centre and both edges
@@ -49,13 +57,14 @@ struct SimFigures {
   double max_smear_px = 0.0;
   double max_attitude_error_rad = 0.0;
   double max_rate_error_rad_s = 0.0;
-  double saturated_fraction = 0.0;
+  double saturated_fraction = 0.0;  ///< share of the duration with saturated control periods
   double boresight_missed_fraction = 0.0;
   double max_wheel_momentum_N_m_s = 0.0;
 };
 
 struct RouteSimulation {
-  int route_index = 0;
+  int route_index = 0;  ///< -1: a slew
+  bool slew() const { return route_index < 0; }
   std::string name;
   double t0_s = 0.0, t1_s = 0.0;
   RouteAnalysis analysis;
@@ -63,8 +72,18 @@ struct RouteSimulation {
   std::vector<SimRow> rows;
 };
 
-/// Throws InputError (bad gains, step, inertia), NoSolutionError (actuators cannot follow),
-/// Cancelled (progress.cancel set).
+/// One loop over `stretches` (time order, non-empty, consecutive ones joined), one
+/// RouteSimulation per stretch. Throws InputError (bad gains, step, inertia), NoSolutionError
+/// (actuators cannot follow an imaging stretch), Cancelled (progress.cancel set).
+std::vector<RouteSimulation> simulateStretches(const Mission& mission, const GuidancePlan& plan,
+                                               const std::vector<const RouteGuidance*>& stretches,
+                                               const SimulationOptions& options = {}, const Progress& progress = {});
+
+/// simulateStretches over every stretch of the plan (routes and slews).
+std::vector<RouteSimulation> simulatePlan(const Mission& mission, const GuidancePlan& plan,
+                                          const SimulationOptions& options = {}, const Progress& progress = {});
+
+/// One stretch alone, from the initial errors at its start.
 RouteSimulation simulateRoute(const Mission& mission, const GuidancePlan& plan, const RouteGuidance& route,
                               const SimulationOptions& options = {}, const Progress& progress = {});
 

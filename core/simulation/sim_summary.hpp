@@ -1,7 +1,10 @@
-// summary.json of `vizir-cli simulate --summary` (interfaces.md): one JSON object. Top level: the
-// figures interfaces.md lists, each the worst over the simulated routes (bounds and estimates:
-// the largest; curvature limit: the smallest), and "routes": the same per route with its index,
-// name, span, gains, damping cases, M_max per axis and the §3.4 estimates beside the maxima.
+// summary.json of `vizir-cli simulate --summary` (interfaces.md): one JSON object.
+// Top level: the simulated figures of mission_figures.hpp (maxima over the imaging routes, slews
+// excluded; saturated_fraction weighted by duration over the whole span, slews included; the
+// key "figures_scope" says so), the analytic bounds and estimates of the imaging routes (the
+// largest; curvature limit: the smallest), and "routes": one entry per stretch in time order
+// with its index (-1 and "slew": true for a slew), name, span and simulated figures, and for
+// imaging stretches the gains, damping cases, M_max per axis and the §3.3-3.5 figures beside.
 // Keys (units in names): max_pointing_error_m, max_imv_long_error_mm_s,
 // max_imv_trans_error_mm_s, max_smear_px, max_attitude_error_arcsec, bound_attitude_error_arcsec,
 // max_rate_error_deg_s, bound_rate_error_deg_s, saturated_fraction, max_curvature_1_m,

@@ -1,4 +1,5 @@
-# vizir-cli simulate and mc-merge: a run of the demo mission writes sim.csv and summary.json;
+# vizir-cli simulate and mc-merge: a run of the demo mission (one route; the whole mission in one
+# loop through the slews, sim_plan_check.cmake) writes sim.csv and summary.json;
 # bad input exits with status 2 exactly and a clear message; Monte Carlo shards merge into the
 # whole study's figures (mc_merge_check.cmake). vizir_cli_expect() comes from check.cmake.
 set(VIZIR_DEMO ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
@@ -13,6 +14,17 @@ set_tests_properties(cli_simulate_demo PROPERTIES LABELS cli)
 add_test(NAME cli_simulate_summary_keys
          COMMAND ${CMAKE_COMMAND} -DFILE=${VIZIR_SIM_WORK}/summary.json -P ${CMAKE_CURRENT_LIST_DIR}/summary_keys.cmake)
 set_tests_properties(cli_simulate_summary_keys PROPERTIES LABELS cli DEPENDS cli_simulate_demo)
+add_test(NAME cli_simulate_whole_mission
+         COMMAND ${VIZIR_CLI} simulate ${VIZIR_DEMO} --step 1
+                 --out ${VIZIR_SIM_WORK}/sim_all.csv --summary ${VIZIR_SIM_WORK}/summary_all.json)
+set_tests_properties(cli_simulate_whole_mission PROPERTIES LABELS cli)
+add_test(NAME cli_simulate_whole_mission_through_slews
+         COMMAND ${CMAKE_COMMAND} -DCSV=${VIZIR_SIM_WORK}/sim_all.csv -DFILE=${VIZIR_SIM_WORK}/summary_all.json
+                 -P ${CMAKE_CURRENT_LIST_DIR}/sim_plan_check.cmake)
+set_tests_properties(cli_simulate_whole_mission_through_slews PROPERTIES LABELS cli DEPENDS cli_simulate_whole_mission)
+add_test(NAME cli_simulate_whole_mission_summary_keys
+         COMMAND ${CMAKE_COMMAND} -DFILE=${VIZIR_SIM_WORK}/summary_all.json -P ${CMAKE_CURRENT_LIST_DIR}/summary_keys.cmake)
+set_tests_properties(cli_simulate_whole_mission_summary_keys PROPERTIES LABELS cli DEPENDS cli_simulate_whole_mission)
 add_test(NAME cli_simulate_help COMMAND ${VIZIR_CLI} simulate --help)
 set_tests_properties(cli_simulate_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: vizir-cli simulate SCENARIO" LABELS cli)
 

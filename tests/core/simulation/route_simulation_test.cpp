@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
@@ -22,9 +23,16 @@ const Demo& demo() {
   return d;
 }
 
+// The plan's stretch of imaging route k (the plan also holds the slews between routes).
+const RouteGuidance& imagingRoute(const GuidancePlan& plan, int k) {
+  for (const RouteGuidance& r : plan.routes())
+    if (r.route_index == k) return r;
+  throw std::out_of_range("no route " + std::to_string(k));
+}
+
 TEST(PlanReference, IsTheGuidanceInBodyAxesThroughTheMount) {
   const Demo& d = demo();
-  const RouteGuidance& route = d.plan->routes()[1];
+  const RouteGuidance& route = imagingRoute(*d.plan, 1);
   const Eigen::Quaterniond mount = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   const double t = route.t0_s + 17.3;
   const ReferenceAttitude ref = routeReferenceAt(*d.plan, route, mount, t);
@@ -46,7 +54,7 @@ TEST(PlanReference, IsTheGuidanceInBodyAxesThroughTheMount) {
 TEST(RouteSimulation, ErrorsStayWithinTheAnalyticBoundsOnTheDemoRoute) {
   const Demo& d = demo();
   for (int k : {0, 1, 2}) {
-    const RouteSimulation s = simulateRoute(d.mission, *d.plan, d.plan->routes()[k]);
+    const RouteSimulation s = simulateRoute(d.mission, *d.plan, imagingRoute(*d.plan, k));
     const double att_bound = s.analysis.bounds.attitude_norm_rad();
     const double rate_bound = s.analysis.bounds.rate_norm_rad_s();
     std::printf("route %d: max attitude %.3e rad (bound %.3e), max rate %.3e rad/s (bound %.3e), "

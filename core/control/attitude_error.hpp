@@ -23,12 +23,12 @@ struct AttitudeError {
   Eigen::Vector3d w_rel_body_rad_s = Eigen::Vector3d::Zero();     ///< omega - A omega_ref
 };
 
-inline Eigen::Vector3d s_vector(const Eigen::Matrix3d& A) {
+inline Eigen::Vector3d sVector(const Eigen::Matrix3d& A) {
   return {A(1, 2) - A(2, 1), A(2, 0) - A(0, 2), A(0, 1) - A(1, 0)};
 }
 
 /// w_ref_ref_axes_rad_s: the reference's rate relative to ECI in reference axes.
-inline AttitudeError attitude_error(const Eigen::Quaterniond& q_body_from_eci,
+inline AttitudeError attitudeError(const Eigen::Quaterniond& q_body_from_eci,
                                     const Eigen::Vector3d& w_body_eci_rad_s,
                                     const Eigen::Quaterniond& q_ref_from_eci,
                                     const Eigen::Vector3d& w_ref_ref_axes_rad_s) {
@@ -41,7 +41,7 @@ inline AttitudeError attitude_error(const Eigen::Quaterniond& q_body_from_eci,
   e.rotation_vector_rad = s > 1e-300 ? Eigen::Vector3d(d.vec() * (e.angle_rad / s))
                                      : Eigen::Vector3d(2.0 * d.vec());
   e.A = d.toRotationMatrix().transpose();
-  e.S = s_vector(e.A);
+  e.S = sVector(e.A);
   e.w_ref_body_rad_s = e.A * w_ref_ref_axes_rad_s;
   e.w_rel_body_rad_s = w_body_eci_rad_s - e.w_ref_body_rad_s;
   return e;

@@ -15,19 +15,19 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Eigen::Matrix3d controller_inertia(const SpacecraftSpec& sc, const DisturbancesSpec& d) {
-  const Eigen::Matrix3d j = to_eigen(sc.inertia_kg_m2) - to_eigen(d.inertia_error_kg_m2);
-  validate_inertia(j, "spacecraft.inertia_kg_m2 - disturbances.inertia_error_kg_m2");
+Eigen::Matrix3d controllerInertia(const SpacecraftSpec& sc, const DisturbancesSpec& d) {
+  const Eigen::Matrix3d j = toEigen(sc.inertia_kg_m2) - toEigen(d.inertia_error_kg_m2);
+  validateInertia(j, "spacecraft.inertia_kg_m2 - disturbances.inertia_error_kg_m2");
   return j;
 }
 
-Eigen::Matrix3d truth_inertia(const SpacecraftSpec& sc) {
-  const Eigen::Matrix3d j = to_eigen(sc.inertia_kg_m2);
-  validate_inertia(j, "spacecraft.inertia_kg_m2");
+Eigen::Matrix3d truthInertia(const SpacecraftSpec& sc) {
+  const Eigen::Matrix3d j = toEigen(sc.inertia_kg_m2);
+  validateInertia(j, "spacecraft.inertia_kg_m2");
   return j;
 }
 
-int checked_steps_per_period(double step_s, double period_s) {
+int checkedStepsPerPeriod(double step_s, double period_s) {
   if (!(step_s > 0.0) || !std::isfinite(step_s)) throw InputError("simulation.step_s must be positive");
   if (!(period_s > 0.0) || !std::isfinite(period_s))
     throw InputError("controller.period_s must be positive");
@@ -41,11 +41,11 @@ int checked_steps_per_period(double step_s, double period_s) {
   return static_cast<int>(n);
 }
 
-std::optional<ReactionWheelArray> make_wheels(const SpacecraftSpec& sc, double friction) {
+std::optional<ReactionWheelArray> makeWheels(const SpacecraftSpec& sc, double friction) {
   if (!sc.wheels) return std::nullopt;
   ReactionWheelConfig c;
-  for (const Vec3d& a : sc.wheels->axes_body) c.axes_body.push_back(to_eigen(a));
-  if (c.axes_body.empty()) c.axes_body = orthogonal_wheel_axes();
+  for (const Vec3d& a : sc.wheels->axes_body) c.axes_body.push_back(toEigen(a));
+  if (c.axes_body.empty()) c.axes_body = orthogonalWheelAxes();
   c.max_torque_N_m = sc.wheels->max_torque_N_m;
   c.max_momentum_N_m_s = sc.wheels->max_momentum_N_m_s;
   c.min_torque_N_m = sc.min_torque_N_m;
@@ -59,12 +59,12 @@ ClosedLoop::ClosedLoop(const SpacecraftSpec& spacecraft, const ControllerSpec& c
                        const DisturbancesSpec& disturbances, const SimulationSpec& simulation,
                        ReferenceAttitudeFn reference, OrbitEnvironmentFn environment,
                        const ClosedLoopOptions& options)
-    : body_(truth_inertia(spacecraft)),
-      controller_(controller_inertia(spacecraft, disturbances),
-                  controller_gains(controller, controller_inertia(spacecraft, disturbances)),
+    : body_(truthInertia(spacecraft)),
+      controller_(controllerInertia(spacecraft, disturbances),
+                  controllerGains(controller, controllerInertia(spacecraft, disturbances)),
                   options.gravity_gradient_estimate.value_or(disturbances.gravity_gradient)),
-      disturbances_(DisturbanceModel::from_spec(spacecraft, disturbances, options.atmosphere_density_scale)),
-      wheels_(make_wheels(spacecraft, options.wheel_friction_1_s)),
+      disturbances_(DisturbanceModel::fromSpec(spacecraft, disturbances, options.atmosphere_density_scale)),
+      wheels_(makeWheels(spacecraft, options.wheel_friction_1_s)),
       torquer_{spacecraft.max_torque_N_m, spacecraft.min_torque_N_m},
       simulation_(simulation),
       options_(options),
@@ -72,7 +72,7 @@ ClosedLoop::ClosedLoop(const SpacecraftSpec& spacecraft, const ControllerSpec& c
       environment_(std::move(environment)),
       step_s_(simulation.step_s),
       period_s_(controller.period_s),
-      steps_per_period_(checked_steps_per_period(simulation.step_s, controller.period_s)) {
+      steps_per_period_(checkedStepsPerPeriod(simulation.step_s, controller.period_s)) {
   if (controller.kind != "pd_lyapunov")
     throw InputError("controller.kind: unknown controller '" + controller.kind + "'");
   if (!wheels_ && !(spacecraft.max_torque_N_m > 0.0))
@@ -99,14 +99,14 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
   // Initial state: q_body = exp(-alpha) (x) q_ref, omega = A omega_ref + d omega.
   const ReferenceAttitude ref0 = reference_(t0_s);
   const Eigen::Vector3d alpha0 =
-      options_.initial_attitude_error_deg.value_or(to_eigen(simulation_.initial_attitude_error_deg)) * kDeg;
+      options_.initial_attitude_error_deg.value_or(toEigen(simulation_.initial_attitude_error_deg)) * kDeg;
   const Eigen::Vector3d dw0 =
-      options_.initial_rate_error_deg_s.value_or(to_eigen(simulation_.initial_rate_error_deg_s)) * kDeg;
+      options_.initial_rate_error_deg_s.value_or(toEigen(simulation_.initial_rate_error_deg_s)) * kDeg;
   const double a0 = alpha0.norm();
   const Eigen::Quaterniond q_err =
       a0 > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(-a0, alpha0 / a0)) : Eigen::Quaterniond::Identity();
   AttitudeState x;
-  x.set_quaternion((q_err * ref0.q_body_from_eci).normalized());
+  x.setQuaternion((q_err * ref0.q_body_from_eci).normalized());
   x.w_body_eci_rad_s = q_err.toRotationMatrix() * ref0.w_body_eci_rad_s + dw0;
   const int n_wheels = wheels_ ? wheels_->count() : 0;
   x.h_wheels_N_m_s = WheelVector::Zero(n_wheels);
@@ -118,13 +118,13 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
 
   auto applied_torque = [&](const AttitudeState& s, WheelVector* h_rate) -> Eigen::Vector3d {
     if (wheels_) {
-      *h_rate = wheels_->momentum_rate(motor, s.h_wheels_N_m_s, &momentum_limited);
-      return wheels_->body_torque(*h_rate);
+      *h_rate = wheels_->momentumRate(motor, s.h_wheels_N_m_s, &momentum_limited);
+      return wheels_->bodyTorque(*h_rate);
     }
     return torquer_torque;
   };
   auto h_body = [&](const AttitudeState& s) -> Eigen::Vector3d {
-    return wheels_ ? wheels_->body_momentum(s.h_wheels_N_m_s) : Eigen::Vector3d::Zero();
+    return wheels_ ? wheels_->bodyMomentum(s.h_wheels_N_m_s) : Eigen::Vector3d::Zero();
   };
 
   // Environment cache for the three RK4 stage times.
@@ -141,7 +141,7 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
     const DisturbanceTorques dist = disturbances_.evaluate(q.toRotationMatrix(), env_at(t));
     WheelVector h_rate(n_wheels);
     const Eigen::Vector3d m_ctrl = applied_torque(s, &h_rate);
-    d.w_body_eci_rad_s = body_.angular_acceleration(s.w_body_eci_rad_s, h_body(s), dist.total_N_m() + m_ctrl);
+    d.w_body_eci_rad_s = body_.angularAcceleration(s.w_body_eci_rad_s, h_body(s), dist.total_N_m() + m_ctrl);
     d.q_body_from_eci_wxyz = quatRateFromAngularVelocity(s.q_body_from_eci_wxyz, s.w_body_eci_rad_s);
     d.h_wheels_N_m_s = wheels_ ? h_rate : WheelVector(0);
     return d;
@@ -196,7 +196,7 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
       WheelVector h_rate(n_wheels);
       sample.torque_applied_N_m = applied_torque(x, &h_rate);  // momentum_limited reset below
       sample.eps_body_eci_rad_s2 =
-          body_.angular_acceleration(x.w_body_eci_rad_s, hb, sample.disturbance_total_N_m + sample.torque_applied_N_m);
+          body_.angularAcceleration(x.w_body_eci_rad_s, hb, sample.disturbance_total_N_m + sample.torque_applied_N_m);
     }
     if (last) {
       if (options_.on_control_instant)
@@ -222,7 +222,7 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
       env_m = disturbances_.prepare(environment_(tm));
       orbit_now = environment_(te);
       env_b = disturbances_.prepare(orbit_now);
-      x = rk4_step(x, ts, te - ts, deriv);
+      x = rk4Step(x, ts, te - ts, deriv);
       if (wheels_) {
         // A wheel that reached its momentum limit inside the step stops there: remove the
         // overshoot from the wheel and the matching reaction from the body, so that the total
@@ -231,7 +231,7 @@ ClosedLoopResult ClosedLoop::run(double t0_s, double t1_s) const {
         const WheelVector clamped = x.h_wheels_N_m_s.cwiseMax(-hmax).cwiseMin(hmax);
         const WheelVector excess = x.h_wheels_N_m_s - clamped;
         if (excess.cwiseAbs().maxCoeff() > 0.0) {
-          x.w_body_eci_rad_s += body_.inertia_inverse() * wheels_->body_momentum(excess);
+          x.w_body_eci_rad_s += body_.inertia_inverse() * wheels_->bodyMomentum(excess);
           x.h_wheels_N_m_s = clamped;
         }
       }

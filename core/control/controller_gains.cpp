@@ -7,7 +7,7 @@
 
 namespace vizir {
 
-ControllerGains controller_gains(const ControllerSpec& spec, const Eigen::Matrix3d& inertia_ctrl_kg_m2) {
+ControllerGains controllerGains(const ControllerSpec& spec, const Eigen::Matrix3d& inertia_ctrl_kg_m2) {
   const bool has_ka = spec.k_a_N_m.has_value();
   const bool has_kw = spec.k_w_N_m_s.has_value();
   if (has_ka != has_kw)
@@ -23,7 +23,7 @@ ControllerGains controller_gains(const ControllerSpec& spec, const Eigen::Matrix
   const double zeta = spec.damping.value_or(kDefaultControllerDamping);
   if (!(bw > 0.0)) throw InputError("controller.bandwidth_hz must be positive");
   if (!(zeta > 0.0)) throw InputError("controller.damping must be positive");
-  const double j_max = principal_moments(inertia_ctrl_kg_m2).maxCoeff();
+  const double j_max = principalMoments(inertia_ctrl_kg_m2).maxCoeff();
   const double wn = 2.0 * M_PI * bw;
   return {0.5 * j_max * wn * wn, 2.0 * zeta * wn * j_max};
 }

@@ -23,6 +23,6 @@ struct ControllerGains {
 
 /// Throws InputError when only one of k_a/k_w is given, when both gains and a bandwidth are
 /// given, or on non-positive values.
-ControllerGains controller_gains(const ControllerSpec& spec, const Eigen::Matrix3d& inertia_ctrl_kg_m2);
+ControllerGains controllerGains(const ControllerSpec& spec, const Eigen::Matrix3d& inertia_ctrl_kg_m2);
 
 }  // namespace vizir

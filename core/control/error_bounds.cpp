@@ -8,7 +8,7 @@
 
 namespace vizir {
 
-const char* to_string(DampingCase c) {
+const char* toString(DampingCase c) {
   switch (c) {
     case DampingCase::Overdamped: return "overdamped";
     case DampingCase::Critical: return "critical";
@@ -17,7 +17,7 @@ const char* to_string(DampingCase c) {
   return "?";
 }
 
-AxisErrorBound axis_error_bound(double J, const ControllerGains& g, double m_max) {
+AxisErrorBound axisErrorBound(double J, const ControllerGains& g, double m_max) {
   const double ka = g.k_a_N_m;
   const double kw = g.k_w_N_m_s;
   if (!(J > 0.0) || !(ka > 0.0) || !(kw > 0.0)) throw InputError("axis_error_bound: J, k_a, k_w must be positive");
@@ -45,11 +45,11 @@ AxisErrorBound axis_error_bound(double J, const ControllerGains& g, double m_max
   return b;
 }
 
-ErrorBounds error_bounds(const Eigen::Matrix3d& inertia_kg_m2, const ControllerGains& gains,
+ErrorBounds errorBounds(const Eigen::Matrix3d& inertia_kg_m2, const ControllerGains& gains,
                          const Eigen::Vector3d& max_disturbance_N_m) {
   ErrorBounds out;
   for (int i = 0; i < 3; ++i) {
-    const AxisErrorBound b = axis_error_bound(inertia_kg_m2(i, i), gains, max_disturbance_N_m(i));
+    const AxisErrorBound b = axisErrorBound(inertia_kg_m2(i, i), gains, max_disturbance_N_m(i));
     out.attitude_rad(i) = b.attitude_rad;
     out.rate_rad_s(i) = b.rate_rad_s;
     out.damping[i] = b.damping;
@@ -57,16 +57,16 @@ ErrorBounds error_bounds(const Eigen::Matrix3d& inertia_kg_m2, const ControllerG
   return out;
 }
 
-double pointing_error_estimate_m(double slant_range_m, double attitude_error_rad) {
+double pointingErrorEstimate_m(double slant_range_m, double attitude_error_rad) {
   return slant_range_m * std::abs(attitude_error_rad);
 }
 
-ImvErrorEstimate imv_error_estimate(double f, double dpsi, double dw, double w0, double v) {
+ImvErrorEstimate imvErrorEstimate(double f, double dpsi, double dw, double w0, double v) {
   const double common = f * std::abs(dpsi) * (std::abs(w0) + kEarthRate_rad_s) + f * std::abs(dw);
   return {common, common + std::abs(v) * std::abs(dpsi)};
 }
 
-double max_rate_estimate_rad_s(double max_torque_N_m, const Eigen::Matrix3d& J) {
+double maxRateEstimate_rad_s(double max_torque_N_m, const Eigen::Matrix3d& J) {
   double d = 0.0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) d = std::max(d, std::abs(J(i, i) - J(j, j)));
@@ -74,7 +74,7 @@ double max_rate_estimate_rad_s(double max_torque_N_m, const Eigen::Matrix3d& J) 
   return std::sqrt(max_torque_N_m / d);
 }
 
-double curvature_limit_1_m(double f, double w_max, double rho, double v) {
+double curvatureLimit_1_m(double f, double w_max, double rho, double v) {
   return f * 3.0 * std::sqrt(3.0) * (w_max - 2.0 * kEarthRate_rad_s) / (8.0 * rho * v);
 }
 

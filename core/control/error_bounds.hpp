@@ -34,7 +34,7 @@ namespace vizir {
 
 enum class DampingCase { Overdamped, Critical, Underdamped };
 
-const char* to_string(DampingCase c);
+const char* toString(DampingCase c);
 
 struct AxisErrorBound {
   double attitude_rad = 0.0;
@@ -43,22 +43,22 @@ struct AxisErrorBound {
 };
 
 /// 000 §3.3 for one axis. |gamma^2 - w^2| <= 1e-9 w^2 counts as critical.
-AxisErrorBound axis_error_bound(double inertia_kg_m2, const ControllerGains& gains, double max_disturbance_N_m);
+AxisErrorBound axisErrorBound(double inertia_kg_m2, const ControllerGains& gains, double max_disturbance_N_m);
 
 struct ErrorBounds {
   Eigen::Vector3d attitude_rad = Eigen::Vector3d::Zero();  ///< per body axis
   Eigen::Vector3d rate_rad_s = Eigen::Vector3d::Zero();
   std::array<DampingCase, 3> damping{DampingCase::Critical, DampingCase::Critical, DampingCase::Critical};
-  double attitude_norm_rad() const { return attitude_rad.norm(); }  ///< bound on |alpha|
-  double rate_norm_rad_s() const { return rate_rad_s.norm(); }
+  double attitudeNorm_rad() const { return attitude_rad.norm(); }  ///< bound on |alpha|
+  double rateNorm_rad_s() const { return rate_rad_s.norm(); }
 };
 
 /// Per axis with J_ii the diagonal of the (true) inertia and M_max per axis.
-ErrorBounds error_bounds(const Eigen::Matrix3d& inertia_kg_m2, const ControllerGains& gains,
+ErrorBounds errorBounds(const Eigen::Matrix3d& inertia_kg_m2, const ControllerGains& gains,
                          const Eigen::Vector3d& max_disturbance_N_m);
 
 /// 000 §3.4: pointing (ground) error, m.
-double pointing_error_estimate_m(double slant_range_m, double attitude_error_rad);
+double pointingErrorEstimate_m(double slant_range_m, double attitude_error_rad);
 
 struct ImvErrorEstimate {
   double longitudinal_m_s = 0.0;  ///< |dV2|, focal plane
@@ -67,15 +67,15 @@ struct ImvErrorEstimate {
 
 /// 000 §3.4: image-motion-velocity errors in the focal plane from the attitude error |dpsi|,
 /// the rate error |dw|, the reference rate |w0| and the required image speed V.
-ImvErrorEstimate imv_error_estimate(double focal_length_m, double attitude_error_rad, double rate_error_rad_s,
+ImvErrorEstimate imvErrorEstimate(double focal_length_m, double attitude_error_rad, double rate_error_rad_s,
                                     double reference_rate_rad_s, double image_speed_m_s);
 
 /// 000 §3.5: w_max = sqrt(M0 / max|J_ii - J_jj|) over the diagonal entries (as in the seed);
 /// infinite for a spherical body.
-double max_rate_estimate_rad_s(double max_torque_N_m, const Eigen::Matrix3d& inertia_kg_m2);
+double maxRateEstimate_rad_s(double max_torque_N_m, const Eigen::Matrix3d& inertia_kg_m2);
 
 /// 000 eq 12: the largest ground-route curvature (1/m) that can be imaged within 30 deg of nadir.
-double curvature_limit_1_m(double focal_length_m, double max_rate_rad_s, double slant_range_m,
+double curvatureLimit_1_m(double focal_length_m, double max_rate_rad_s, double slant_range_m,
                            double image_speed_m_s);
 
 }  // namespace vizir

@@ -13,7 +13,7 @@ ControlOutput PdLyapunovController::compute(const Eigen::Quaterniond& q_body_fro
                                             const Eigen::Vector3d& h_wheels_body_N_m_s,
                                             const ReferenceAttitude& ref, const Eigen::Vector3d& r_eci_m) const {
   ControlOutput out;
-  out.error = attitude_error(q_body_from_eci, w_body_eci_rad_s, ref.q_body_from_eci, ref.w_body_eci_rad_s);
+  out.error = attitudeError(q_body_from_eci, w_body_eci_rad_s, ref.q_body_from_eci, ref.w_body_eci_rad_s);
   const AttitudeError& e = out.error;
   const Eigen::Matrix3d& J = inertia_kg_m2_;
   const Eigen::Vector3d& w = w_body_eci_rad_s;

@@ -39,7 +39,7 @@ class PdLyapunovController {
 
   const Eigen::Matrix3d& inertia_kg_m2() const { return inertia_kg_m2_; }
   const ControllerGains& gains() const { return gains_; }
-  bool gravity_gradient_estimate() const { return gravity_gradient_estimate_; }
+  bool gravityGradientEstimate() const { return gravity_gradient_estimate_; }
 
  private:
   Eigen::Matrix3d inertia_kg_m2_;

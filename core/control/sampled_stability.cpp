@@ -20,7 +20,7 @@ double sampledLoopSpectralRadius(double J, const ControllerGains& g, double T) {
 }
 
 void checkSampledLoopStable(const Eigen::Matrix3d& J, const ControllerGains& gains, double period_s) {
-  const Eigen::Vector3d principal = principal_moments(J);
+  const Eigen::Vector3d principal = principalMoments(J);
   for (int i = 0; i < 6; ++i) {
     const double j = i < 3 ? J(i, i) : principal(i - 3);
     const double radius = sampledLoopSpectralRadius(j, gains, period_s);

@@ -19,7 +19,7 @@ struct AerodynamicConfig {
 /// The defaults used when the scenario gives no `spacecraft.drag`: seed 000 §4 gives no
 /// aerodynamic data for TabletSat-Aurora, so these are documented assumptions of ours:
 /// S = 0.1 m^2, Cd = 2.2, centre of pressure 5 cm ahead of the centre of mass along body X.
-inline AerodynamicConfig default_aerodynamic_config() { return AerodynamicConfig{}; }
+inline AerodynamicConfig defaultAerodynamicConfig() { return AerodynamicConfig{}; }
 
 inline Eigen::Vector3d aerodynamic_force_N(const AerodynamicConfig& c, double density_kg_m3,
                                            const Eigen::Vector3d& v_rel_body_m_s) {

@@ -26,19 +26,19 @@ DisturbanceModel::DisturbanceModel(const Eigen::Matrix3d& inertia_truth_kg_m2,
     throw InputError("atmosphere density scale must be positive");
 }
 
-DisturbanceModel DisturbanceModel::from_spec(const SpacecraftSpec& spacecraft,
+DisturbanceModel DisturbanceModel::fromSpec(const SpacecraftSpec& spacecraft,
                                              const DisturbancesSpec& disturbances,
                                              double density_scale) {
-  AerodynamicConfig aero = default_aerodynamic_config();
+  AerodynamicConfig aero = defaultAerodynamicConfig();
   if (spacecraft.drag) {
     aero.area_m2 = spacecraft.drag->area_m2;
     aero.cd = spacecraft.drag->cd;
-    aero.cp_offset_body_m = to_eigen(spacecraft.drag->cp_offset_m);
+    aero.cp_offset_body_m = toEigen(spacecraft.drag->cp_offset_m);
   }
   DisturbanceSwitches on{disturbances.gravity_gradient, disturbances.aerodynamic,
                          disturbances.magnetic};
-  return DisturbanceModel(to_eigen(spacecraft.inertia_kg_m2), on, aero,
-                          to_eigen(spacecraft.residual_dipole_A_m2), density_scale);
+  return DisturbanceModel(toEigen(spacecraft.inertia_kg_m2), on, aero,
+                          toEigen(spacecraft.residual_dipole_A_m2), density_scale);
 }
 
 DisturbanceEnvironment DisturbanceModel::prepare(const OrbitEnvironment& env) const {
@@ -51,7 +51,7 @@ DisturbanceEnvironment DisturbanceModel::prepare(const OrbitEnvironment& env) co
     d.v_rel_eci_m_s = env.v_eci_m_s - omega_e_eci.cross(env.r_eci_m);
     const Eigen::Vector3d r_ecef = env.R_ecef_from_eci * env.r_eci_m;
     d.density_kg_m3 = density_scale_ *
-        exponential_atmosphere_density_kg_m3(approximate_altitude_m(r_ecef.norm(), r_ecef.z()));
+        exponentialAtmosphereDensity_kg_m3(approximateAltitude_m(r_ecef.norm(), r_ecef.z()));
   }
   if (on_.magnetic) {
     const Eigen::Vector3d r_ecef = env.R_ecef_from_eci * env.r_eci_m;

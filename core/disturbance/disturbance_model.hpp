@@ -44,8 +44,8 @@ class DisturbanceModel {
                    double density_scale = 1.0);
 
   /// From the scenario: truth inertia = spacecraft.inertia_kg_m2; drag from spacecraft.drag
-  /// or default_aerodynamic_config() when absent.
-  static DisturbanceModel from_spec(const SpacecraftSpec& spacecraft,
+  /// or defaultAerodynamicConfig() when absent.
+  static DisturbanceModel fromSpec(const SpacecraftSpec& spacecraft,
                                     const DisturbancesSpec& disturbances, double density_scale = 1.0);
 
   DisturbanceEnvironment prepare(const OrbitEnvironment& env) const;

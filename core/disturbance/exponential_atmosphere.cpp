@@ -30,7 +30,7 @@ constexpr Band kBands[] = {
 
 }  // namespace
 
-double exponential_atmosphere_density_kg_m3(double altitude_m) {
+double exponentialAtmosphereDensity_kg_m3(double altitude_m) {
   const double h_km = altitude_m * 1e-3;
   if (h_km <= 0.0) return kBands[0].rho0_kg_m3;
   int i = static_cast<int>(std::size(kBands)) - 1;
@@ -39,7 +39,7 @@ double exponential_atmosphere_density_kg_m3(double altitude_m) {
   return b.rho0_kg_m3 * std::exp(-(h_km - b.h0_km) / b.scale_km);
 }
 
-double approximate_altitude_m(double r_norm_m, double z_m) {
+double approximateAltitude_m(double r_norm_m, double z_m) {
   static const Ellipsoid wgs84 = Ellipsoid::wgs84();
   const double s = z_m / r_norm_m;
   return r_norm_m - wgs84.a_m() * (1.0 - wgs84.f() * s * s);

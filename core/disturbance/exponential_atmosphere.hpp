@@ -7,11 +7,11 @@
 namespace vizir {
 
 /// Density (kg/m^3) at altitude (m) above the ellipsoid; 1.225 below 0 m.
-double exponential_atmosphere_density_kg_m3(double altitude_m);
+double exponentialAtmosphereDensity_kg_m3(double altitude_m);
 
 /// Approximate geodetic altitude from an ECEF (or ECI: the formula uses only |r| and z) position:
 /// |r| - a (1 - f sin^2(phi')) with phi' the geocentric latitude (error below ~20 m in LEO,
 /// negligible for a density model with 50-70 km scale heights).
-double approximate_altitude_m(double r_norm_m, double z_m);
+double approximateAltitude_m(double r_norm_m, double z_m);
 
 }  // namespace vizir

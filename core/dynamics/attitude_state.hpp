@@ -20,7 +20,7 @@ struct AttitudeState {
     const Eigen::Vector4d& c = q_body_from_eci_wxyz;
     return Eigen::Quaterniond(c(0), c(1), c(2), c(3));
   }
-  void set_quaternion(const Eigen::Quaterniond& q) {
+  void setQuaternion(const Eigen::Quaterniond& q) {
     q_body_from_eci_wxyz << q.w(), q.x(), q.y(), q.z();
   }
   void normalise() { q_body_from_eci_wxyz.normalize(); }
@@ -30,7 +30,7 @@ struct AttitudeState {
 using AttitudeRate = AttitudeState;
 
 /// x + a dx, component-wise.
-inline AttitudeState add_scaled(const AttitudeState& x, double a, const AttitudeRate& dx) {
+inline AttitudeState addScaled(const AttitudeState& x, double a, const AttitudeRate& dx) {
   AttitudeState y;
   y.q_body_from_eci_wxyz = x.q_body_from_eci_wxyz + a * dx.q_body_from_eci_wxyz;
   y.w_body_eci_rad_s = x.w_body_eci_rad_s + a * dx.w_body_eci_rad_s;

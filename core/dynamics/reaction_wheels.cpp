@@ -9,11 +9,11 @@
 
 namespace vizir {
 
-std::vector<Eigen::Vector3d> orthogonal_wheel_axes() {
+std::vector<Eigen::Vector3d> orthogonalWheelAxes() {
   return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
 }
 
-std::vector<Eigen::Vector3d> pyramid_wheel_axes(double tilt_deg, int symmetry_axis) {
+std::vector<Eigen::Vector3d> pyramidWheelAxes(double tilt_deg, int symmetry_axis) {
   if (symmetry_axis < 0 || symmetry_axis > 2)
     throw InputError("pyramid_wheel_axes: symmetry_axis must be 0, 1 or 2");
   if (!(tilt_deg > 0.0 && tilt_deg < 90.0))
@@ -66,11 +66,11 @@ WheelCommand ReactionWheelArray::distribute(const Eigen::Vector3d& commanded_bod
   }
   for (int i = 0; i < count(); ++i)
     if (std::abs(out.motor_torque_N_m(i)) < config_.min_torque_N_m) out.motor_torque_N_m(i) = 0.0;
-  out.body_torque_N_m = body_torque(out.motor_torque_N_m);
+  out.body_torque_N_m = bodyTorque(out.motor_torque_N_m);
   return out;
 }
 
-WheelVector ReactionWheelArray::momentum_rate(const WheelVector& motor_torque_N_m,
+WheelVector ReactionWheelArray::momentumRate(const WheelVector& motor_torque_N_m,
                                               const WheelVector& h_N_m_s, bool* limited) const {
   WheelVector rate = motor_torque_N_m - config_.friction_1_s * h_N_m_s;
   const double h_max = config_.max_momentum_N_m_s;

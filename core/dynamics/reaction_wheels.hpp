@@ -31,12 +31,12 @@ struct ReactionWheelConfig {
 };
 
 /// Three wheels along body X, Y, Z.
-std::vector<Eigen::Vector3d> orthogonal_wheel_axes();
+std::vector<Eigen::Vector3d> orthogonalWheelAxes();
 
 /// Four wheels in a pyramid about body axis `symmetry_axis` (0 = X, 1 = Y, 2 = Z): each spin
 /// axis makes `tilt_deg` with that axis, at azimuths 0, 90, 180, 270 deg around it (the first
 /// in the plane of the symmetry axis and the next body axis, cyclically).
-std::vector<Eigen::Vector3d> pyramid_wheel_axes(double tilt_deg, int symmetry_axis = 2);
+std::vector<Eigen::Vector3d> pyramidWheelAxes(double tilt_deg, int symmetry_axis = 2);
 
 struct WheelCommand {
   WheelVector motor_torque_N_m;       ///< per wheel, after limit and dead band
@@ -58,11 +58,11 @@ class ReactionWheelArray {
 
   /// h' for each wheel under motor torques `motor`, with friction and the momentum limit;
   /// sets *limited when a wheel is held at its momentum limit.
-  WheelVector momentum_rate(const WheelVector& motor_torque_N_m, const WheelVector& h_N_m_s,
+  WheelVector momentumRate(const WheelVector& motor_torque_N_m, const WheelVector& h_N_m_s,
                             bool* limited) const;
 
-  Eigen::Vector3d body_momentum(const WheelVector& h_N_m_s) const { return axes_ * h_N_m_s; }
-  Eigen::Vector3d body_torque(const WheelVector& h_rate_N_m) const { return -(axes_ * h_rate_N_m); }
+  Eigen::Vector3d bodyMomentum(const WheelVector& h_N_m_s) const { return axes_ * h_N_m_s; }
+  Eigen::Vector3d bodyTorque(const WheelVector& h_rate_N_m) const { return -(axes_ * h_rate_N_m); }
 
  private:
   ReactionWheelConfig config_;

@@ -19,7 +19,7 @@ class RigidBody {
   const Eigen::Matrix3d& inertia_inverse() const { return inertia_inv_; }
 
   /// omega' (rad/s^2, body axes) from seed 000 eq 6.
-  Eigen::Vector3d angular_acceleration(const Eigen::Vector3d& w_body_eci_rad_s,
+  Eigen::Vector3d angularAcceleration(const Eigen::Vector3d& w_body_eci_rad_s,
                                        const Eigen::Vector3d& h_wheels_body_N_m_s,
                                        const Eigen::Vector3d& torque_body_N_m) const {
     const Eigen::Vector3d k = inertia_kg_m2_ * w_body_eci_rad_s + h_wheels_body_N_m_s;
@@ -27,7 +27,7 @@ class RigidBody {
   }
 
   /// Total angular momentum in body axes, K = J omega + h_w.
-  Eigen::Vector3d angular_momentum_body(const Eigen::Vector3d& w_body_eci_rad_s,
+  Eigen::Vector3d angularMomentumBody(const Eigen::Vector3d& w_body_eci_rad_s,
                                         const Eigen::Vector3d& h_wheels_body_N_m_s) const {
     return inertia_kg_m2_ * w_body_eci_rad_s + h_wheels_body_N_m_s;
   }

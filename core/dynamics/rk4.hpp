@@ -9,11 +9,11 @@ namespace vizir {
 
 /// deriv(t, x) -> AttitudeRate.
 template <class Deriv>
-AttitudeState rk4_step(const AttitudeState& x, double t_s, double h_s, Deriv&& deriv) {
+AttitudeState rk4Step(const AttitudeState& x, double t_s, double h_s, Deriv&& deriv) {
   const AttitudeRate k1 = deriv(t_s, x);
-  const AttitudeRate k2 = deriv(t_s + 0.5 * h_s, add_scaled(x, 0.5 * h_s, k1));
-  const AttitudeRate k3 = deriv(t_s + 0.5 * h_s, add_scaled(x, 0.5 * h_s, k2));
-  const AttitudeRate k4 = deriv(t_s + h_s, add_scaled(x, h_s, k3));
+  const AttitudeRate k2 = deriv(t_s + 0.5 * h_s, addScaled(x, 0.5 * h_s, k1));
+  const AttitudeRate k3 = deriv(t_s + 0.5 * h_s, addScaled(x, 0.5 * h_s, k2));
+  const AttitudeRate k4 = deriv(t_s + h_s, addScaled(x, h_s, k3));
   AttitudeState y;
   const double c = h_s / 6.0;
   y.q_body_from_eci_wxyz =

@@ -48,7 +48,7 @@ CurvatureReport routeCurvature(const RouteCurve& curve, const Ellipsoid& earth, 
 
 double routeCurvatureLimit_1_m(double focal_length_m, double image_speed_m_s, double range_m,
                                double max_torque_N_m, const Eigen::Matrix3d& inertia_kg_m2) {
-  return curvature_limit_1_m(focal_length_m, max_rate_estimate_rad_s(max_torque_N_m, inertia_kg_m2),
+  return curvatureLimit_1_m(focal_length_m, maxRateEstimate_rad_s(max_torque_N_m, inertia_kg_m2),
                              range_m, image_speed_m_s);
 }
 

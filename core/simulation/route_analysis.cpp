@@ -43,8 +43,8 @@ Actuators actuatorsOf(const SpacecraftSpec& sc) {
   Actuators a;
   if (sc.wheels) {
     ReactionWheelConfig c;
-    for (const Vec3d& x : sc.wheels->axes_body) c.axes_body.push_back(to_eigen(x));
-    if (c.axes_body.empty()) c.axes_body = orthogonal_wheel_axes();
+    for (const Vec3d& x : sc.wheels->axes_body) c.axes_body.push_back(toEigen(x));
+    if (c.axes_body.empty()) c.axes_body = orthogonalWheelAxes();
     c.max_torque_N_m = sc.wheels->max_torque_N_m;
     c.max_momentum_N_m_s = sc.wheels->max_momentum_N_m_s;
     a.wheels.emplace(c);
@@ -69,15 +69,15 @@ double actuatorPeak(const Actuators& a, const Eigen::Vector3d& m) {
 
 RouteAnalysis analyseRoute(const Mission& mission, const GuidancePlan& plan, const RouteGuidance& route) {
   RouteAnalysis out;
-  const Eigen::Matrix3d J = to_eigen(mission.spacecraft.inertia_kg_m2);
-  const Eigen::Matrix3d dJ = to_eigen(mission.disturbances.inertia_error_kg_m2);
+  const Eigen::Matrix3d J = toEigen(mission.spacecraft.inertia_kg_m2);
+  const Eigen::Matrix3d dJ = toEigen(mission.disturbances.inertia_error_kg_m2);
   const Eigen::Matrix3d Jc = J - dJ;
-  validate_inertia(J, "spacecraft.inertia_kg_m2");
-  validate_inertia(Jc, "spacecraft.inertia_kg_m2 - disturbances.inertia_error_kg_m2");
-  out.gains = controller_gains(mission.controller, Jc);
+  validateInertia(J, "spacecraft.inertia_kg_m2");
+  validateInertia(Jc, "spacecraft.inertia_kg_m2 - disturbances.inertia_error_kg_m2");
+  out.gains = controllerGains(mission.controller, Jc);
   const Actuators act = actuatorsOf(mission.spacecraft);
   out.torque_limit_N_m = act.limit_N_m;
-  const DisturbanceModel dist = DisturbanceModel::from_spec(mission.spacecraft, mission.disturbances);
+  const DisturbanceModel dist = DisturbanceModel::fromSpec(mission.spacecraft, mission.disturbances);
   const bool gg_estimate = mission.disturbances.gravity_gradient;
   const Eigen::Quaterniond q_cam_from_body = cameraFromBody(mission.camera);
   const OrbitEnvironmentFn environment = planEnvironment(plan);
@@ -111,7 +111,7 @@ RouteAnalysis analyseRoute(const Mission& mission, const GuidancePlan& plan, con
   }
   out.max_unmodelled_torque_N_m =
       m_max + act.dead_band_N_m + Eigen::Vector3d::Constant(max_hold_rate * period);
-  out.bounds = error_bounds(J, out.gains, out.max_unmodelled_torque_N_m);
+  out.bounds = errorBounds(J, out.gains, out.max_unmodelled_torque_N_m);
 
   // Ground trace every second (and at the end) for the curvature and the largest range.
   std::vector<Eigen::Vector3d> trace;
@@ -125,13 +125,13 @@ RouteAnalysis analyseRoute(const Mission& mission, const GuidancePlan& plan, con
   out.max_curvature_1_m = maxTraceCurvature_1_m(earth, trace);
 
   const Camera& cam = plan.environment().camera();
-  out.pointing_error_estimate_m = pointing_error_estimate_m(out.max_range_m, out.bounds.attitude_norm_rad());
-  out.imv_error_estimate = imv_error_estimate(cam.focal_length_m, out.bounds.attitude_norm_rad(),
-                                              out.bounds.rate_norm_rad_s(), out.max_reference_rate_rad_s,
+  out.pointing_error_estimate_m = pointingErrorEstimate_m(out.max_range_m, out.bounds.attitudeNorm_rad());
+  out.imv_error_estimate = imvErrorEstimate(cam.focal_length_m, out.bounds.attitudeNorm_rad(),
+                                              out.bounds.rateNorm_rad_s(), out.max_reference_rate_rad_s,
                                               cam.image_speed_m_s);
-  out.max_rate_estimate_rad_s = max_rate_estimate_rad_s(act.limit_N_m, J);
+  out.max_rate_estimate_rad_s = maxRateEstimate_rad_s(act.limit_N_m, J);
   out.curvature_limit_1_m =
-      curvature_limit_1_m(cam.focal_length_m, out.max_rate_estimate_rad_s, out.max_range_m, cam.image_speed_m_s);
+      curvatureLimit_1_m(cam.focal_length_m, out.max_rate_estimate_rad_s, out.max_range_m, cam.image_speed_m_s);
   return out;
 }
 

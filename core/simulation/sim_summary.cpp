@@ -29,8 +29,8 @@ nlohmann::json figuresJson(const SimFigures& f) {
 
 nlohmann::json analysisJson(const RouteAnalysis& a) {
   nlohmann::json j;
-  j["bound_attitude_error_arcsec"] = a.bounds.attitude_norm_rad() * kArcsecPerRad;
-  j["bound_rate_error_deg_s"] = a.bounds.rate_norm_rad_s() * kRadToDeg;
+  j["bound_attitude_error_arcsec"] = a.bounds.attitudeNorm_rad() * kArcsecPerRad;
+  j["bound_rate_error_deg_s"] = a.bounds.rateNorm_rad_s() * kRadToDeg;
   j["max_curvature_1_m"] = a.max_curvature_1_m;
   j["curvature_limit_1_m"] = a.curvature_limit_1_m;
   j["estimate_pointing_error_m"] = a.pointing_error_estimate_m;
@@ -76,7 +76,7 @@ nlohmann::json simulationSummaryJson(const std::vector<RouteSimulation>& sims) {
     r["k_a_N_m"] = s.analysis.gains.k_a_N_m;
     r["k_w_N_m_s"] = s.analysis.gains.k_w_N_m_s;
     nlohmann::json damping = nlohmann::json::array();
-    for (DampingCase c : s.analysis.bounds.damping) damping.push_back(to_string(c));
+    for (DampingCase c : s.analysis.bounds.damping) damping.push_back(toString(c));
     r["damping"] = damping;
     const Eigen::Vector3d& m = s.analysis.max_unmodelled_torque_N_m;
     r["max_unmodelled_torque_N_m"] = {m.x(), m.y(), m.z()};

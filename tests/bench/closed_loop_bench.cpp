@@ -17,7 +17,7 @@ void BM_ClosedLoopStep(benchmark::State& state) {
   sc.residual_dipole_A_m2 = {0.1, -0.05, 0.08};
   sc.drag = DragSpec{0.1, 2.2, {0.05, 0.0, 0.0}};
   WheelsSpec w;
-  for (const auto& a : pyramid_wheel_axes(54.7356)) w.axes_body.push_back({a.x(), a.y(), a.z()});
+  for (const auto& a : pyramidWheelAxes(54.7356)) w.axes_body.push_back({a.x(), a.y(), a.z()});
   sc.wheels = w;
   ControllerSpec ctrl;
   DisturbancesSpec dist;

@@ -23,7 +23,7 @@ struct Wired {
     mission.spacecraft.residual_dipole_A_m2 = {0.1, -0.05, 0.08};
     mission.spacecraft.drag = DragSpec{0.1, 2.2, {0.05, 0.0, 0.0}};
     WheelsSpec w;
-    for (const auto& a : pyramid_wheel_axes(54.7356)) w.axes_body.push_back({a.x(), a.y(), a.z()});
+    for (const auto& a : pyramidWheelAxes(54.7356)) w.axes_body.push_back({a.x(), a.y(), a.z()});
     mission.spacecraft.wheels = w;
     mission.disturbances.magnetic = true;
     mission.disturbances.inertia_error_kg_m2 = {{{0.01, 0, 0}, {0, -0.005, 0}, {0, 0, 0.003}}};

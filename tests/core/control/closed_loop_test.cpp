@@ -193,7 +193,7 @@ TEST(ClosedLoop, WheelTorqueAndMomentumLimitsAreRespected) {
 TEST(ClosedLoop, PyramidWheelsTrackLikeTheTorquer) {
   IdealSetup s;
   WheelsSpec w;
-  for (const auto& a : pyramid_wheel_axes(54.7356, 2)) w.axes_body.push_back({a.x(), a.y(), a.z()});
+  for (const auto& a : pyramidWheelAxes(54.7356, 2)) w.axes_body.push_back({a.x(), a.y(), a.z()});
   w.max_torque_N_m = 1.0;
   w.max_momentum_N_m_s = 10.0;
   s.spacecraft.wheels = w;
@@ -286,7 +286,7 @@ TEST(ClosedLoop, InertiaErrorIsOnlyInTheController) {
   // J w_rel' + k_w w_rel + k_a S = -w x (dJ w), so the steady error is alpha = -w x dJ w / (2 k_a).
   // (With dJ = 0 this setup converges below 1e-9 rad: TracksConstantRateReference.)
   const ClosedLoopSample& last = r.samples.back();
-  Eigen::Matrix3d dj = to_eigen(s.disturbances.inertia_error_kg_m2);
+  Eigen::Matrix3d dj = toEigen(s.disturbances.inertia_error_kg_m2);
   const Eigen::Vector3d w = last.w_body_eci_rad_s;
   const Eigen::Vector3d expected = -w.cross(dj * w) / (2 * loop.controller().gains().k_a_N_m);
   EXPECT_GT(expected.norm(), 1e-6);

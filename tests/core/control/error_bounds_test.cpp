@@ -48,7 +48,7 @@ double impulse(double J, const ControllerGains& g, double t, bool rate) {
 void check_case(double zeta, DampingCase expected) {
   const double J = 0.7, wn = 2 * M_PI * 0.1, mmax = 1e-5;
   const ControllerGains g{0.5 * J * wn * wn, 2 * zeta * wn * J};
-  const AxisErrorBound b = axis_error_bound(J, g, mmax);
+  const AxisErrorBound b = axisErrorBound(J, g, mmax);
   EXPECT_EQ(b.damping, expected);
   const double T = 40.0 / (zeta * wn) + 20.0;
   for (bool rate : {false, true}) {
@@ -74,7 +74,7 @@ TEST(ErrorBounds, UnderdampedIsTightUnderWorstBangBang) { check_case(0.3, Dampin
 
 TEST(ErrorBounds, ContinuousAcrossCriticalDamping) {
   const double J = 0.7, wn = 0.5, m = 1e-5;
-  auto at = [&](double zeta) { return axis_error_bound(J, {0.5 * J * wn * wn, 2 * zeta * wn * J}, m); };
+  auto at = [&](double zeta) { return axisErrorBound(J, {0.5 * J * wn * wn, 2 * zeta * wn * J}, m); };
   const AxisErrorBound lo = at(1 - 1e-5), c = at(1.0), hi = at(1 + 1e-5);
   EXPECT_NEAR(lo.rate_rad_s / c.rate_rad_s, 1.0, 1e-3);
   EXPECT_NEAR(hi.rate_rad_s / c.rate_rad_s, 1.0, 1e-3);
@@ -105,7 +105,7 @@ TEST(ErrorBounds, ClosedLoopWithDisturbancesStaysInside) {
   for (const auto& s : r.samples)
     mmax = mmax.cwiseMax((s.disturbance_total_N_m - s.disturbance_estimate_N_m).cwiseAbs());
   mmax.array() += sc.min_torque_N_m;
-  const ErrorBounds b = error_bounds(test::seed_inertia(), loop.controller().gains(), mmax);
+  const ErrorBounds b = errorBounds(test::seed_inertia(), loop.controller().gains(), mmax);
   Eigen::Vector3d peak_a = Eigen::Vector3d::Zero(), peak_w = Eigen::Vector3d::Zero();
   for (const auto& s : r.samples) {
     peak_a = peak_a.cwiseMax(s.error_rotation_vector_rad.cwiseAbs());
@@ -125,17 +125,17 @@ TEST(ErrorBounds, ClosedLoopWithDisturbancesStaysInside) {
 }
 
 TEST(ErrorBounds, PointingImvAndCurvatureEstimates) {
-  EXPECT_NEAR(pointing_error_estimate_m(622e3, 1e-5), 6.22, 1e-12);
-  const ImvErrorEstimate e = imv_error_estimate(6.0, 1e-5, 1e-6, 0.01, 0.05);
+  EXPECT_NEAR(pointingErrorEstimate_m(622e3, 1e-5), 6.22, 1e-12);
+  const ImvErrorEstimate e = imvErrorEstimate(6.0, 1e-5, 1e-6, 0.01, 0.05);
   const double common = 6.0 * 1e-5 * (0.01 + kEarthRate_rad_s) + 6.0 * 1e-6;
   EXPECT_NEAR(e.longitudinal_m_s, common, 1e-18);
   EXPECT_NEAR(e.transverse_m_s, common + 0.05 * 1e-5, 1e-18);
   // Seed 000 §4: J diagonal 0.7 .. 0.5, M0 = 1e-3 N m: w_max = sqrt(1e-3 / 0.2) = 0.0707 rad/s;
   // f = 6 m, V = 50 mm/s, nadir slant range 7000 - 6378 km -> kappa_max ~ 8.8e-6 1/m (the seed's
   // route has kappa < 1e-6).
-  const double wmax = max_rate_estimate_rad_s(1e-3, test::seed_inertia());
+  const double wmax = maxRateEstimate_rad_s(1e-3, test::seed_inertia());
   EXPECT_NEAR(wmax, std::sqrt(1e-3 / 0.2), 1e-12);
-  const double k = curvature_limit_1_m(6.0, wmax, 7000e3 - 6378.137e3, 0.05);
+  const double k = curvatureLimit_1_m(6.0, wmax, 7000e3 - 6378.137e3, 0.05);
   EXPECT_NEAR(k, 6.0 * 3 * std::sqrt(3.0) * (wmax - 2 * kEarthRate_rad_s) / (8 * 621.863e3 * 0.05), 1e-15);
   EXPECT_GT(k, 1e-6);
   EXPECT_LT(k, 1e-5);

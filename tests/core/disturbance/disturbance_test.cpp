@@ -66,16 +66,16 @@ TEST(Aerodynamic, TorqueDirectionAndMagnitude) {
 }
 
 TEST(ExponentialAtmosphere, TableValuesAndContinuity) {
-  EXPECT_NEAR(exponential_atmosphere_density_kg_m3(600e3), 1.454e-13, 1e-17);
-  EXPECT_NEAR(exponential_atmosphere_density_kg_m3(0.0), 1.225, 1e-12);
+  EXPECT_NEAR(exponentialAtmosphereDensity_kg_m3(600e3), 1.454e-13, 1e-17);
+  EXPECT_NEAR(exponentialAtmosphereDensity_kg_m3(0.0), 1.225, 1e-12);
   for (double h_km : {25.0, 100.0, 150.0, 500.0, 600.0, 700.0, 900.0}) {
-    const double below = exponential_atmosphere_density_kg_m3(h_km * 1e3 - 1e-3);
-    const double above = exponential_atmosphere_density_kg_m3(h_km * 1e3 + 1e-3);
+    const double below = exponentialAtmosphereDensity_kg_m3(h_km * 1e3 - 1e-3);
+    const double above = exponentialAtmosphereDensity_kg_m3(h_km * 1e3 + 1e-3);
     EXPECT_NEAR(below / above, 1.0, 0.02) << h_km;  // the table is continuous to ~1 %
   }
   double prev = 2.0;
   for (double h = 0; h < 1200e3; h += 10e3) {
-    const double rho = exponential_atmosphere_density_kg_m3(h);
+    const double rho = exponentialAtmosphereDensity_kg_m3(h);
     EXPECT_LT(rho, prev);
     prev = rho;
   }
@@ -108,20 +108,20 @@ TEST(DisturbanceModel, SwitchesAndRelativeVelocity) {
   d.aerodynamic = true;
   d.magnetic = true;
   sc.residual_dipole_A_m2 = {0.1, 0.0, 0.0};
-  const DisturbanceModel m = DisturbanceModel::from_spec(sc, d);
+  const DisturbanceModel m = DisturbanceModel::fromSpec(sc, d);
   OrbitEnvironment env;
   env.r_eci_m = Eigen::Vector3d(6978137.0, 0, 0);
   env.v_eci_m_s = Eigen::Vector3d(0, 7557.0, 0);
   const DisturbanceEnvironment de = m.prepare(env);
   EXPECT_NEAR(de.v_rel_eci_m_s.y(), 7557.0 - kEarthRate_rad_s * 6978137.0, 1e-9);
-  EXPECT_NEAR(de.density_kg_m3, exponential_atmosphere_density_kg_m3(600e3), 1e-18);
+  EXPECT_NEAR(de.density_kg_m3, exponentialAtmosphereDensity_kg_m3(600e3), 1e-18);
   const DisturbanceTorques t = m.evaluate(Eigen::Matrix3d::Identity(), de);
   EXPECT_GT(t.gravity_gradient_N_m.norm(), 0.0);
   EXPECT_GT(t.aerodynamic_N_m.norm(), 0.0);  // default cp offset (0.05, 0, 0) m, v along y
   EXPECT_GT(t.magnetic_N_m.norm(), 0.0);
   EXPECT_LT((t.total_N_m() - t.gravity_gradient_N_m - t.aerodynamic_N_m - t.magnetic_N_m).norm(), 1e-20);
   d.gravity_gradient = d.aerodynamic = d.magnetic = false;
-  const DisturbanceModel off = DisturbanceModel::from_spec(sc, d);
+  const DisturbanceModel off = DisturbanceModel::fromSpec(sc, d);
   EXPECT_EQ(off.evaluate(Eigen::Matrix3d::Identity(), off.prepare(env)).total_N_m(), Eigen::Vector3d::Zero());
 }
 

@@ -19,7 +19,7 @@ ReactionWheelConfig config(std::vector<Eigen::Vector3d> axes) {
 }
 
 TEST(ReactionWheels, PyramidAxesAreUnitAndTilted) {
-  const auto axes = pyramid_wheel_axes(54.7356, 2);
+  const auto axes = pyramidWheelAxes(54.7356, 2);
   ASSERT_EQ(axes.size(), 4u);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& a : axes) {
@@ -29,22 +29,22 @@ TEST(ReactionWheels, PyramidAxesAreUnitAndTilted) {
   }
   EXPECT_NEAR(sum.x(), 0.0, 1e-15);
   EXPECT_NEAR(sum.y(), 0.0, 1e-15);
-  EXPECT_THROW(pyramid_wheel_axes(0.0), InputError);
+  EXPECT_THROW(pyramidWheelAxes(0.0), InputError);
 }
 
 TEST(ReactionWheels, DistributionReproducesTheCommandOrthogonalAndPyramid) {
   const Eigen::Vector3d m(2e-4, -3e-4, 1e-4);
-  for (const auto& axes : {orthogonal_wheel_axes(), pyramid_wheel_axes(30.0, 0)}) {
+  for (const auto& axes : {orthogonalWheelAxes(), pyramidWheelAxes(30.0, 0)}) {
     const ReactionWheelArray w(config(axes));
     const WheelCommand c = w.distribute(m);
     EXPECT_FALSE(c.saturated);
     EXPECT_LT((c.body_torque_N_m - m).norm(), 1e-18);
-    EXPECT_LT((w.body_torque(c.motor_torque_N_m) - m).norm(), 1e-18);
+    EXPECT_LT((w.bodyTorque(c.motor_torque_N_m) - m).norm(), 1e-18);
   }
 }
 
 TEST(ReactionWheels, SaturationScalesTheWholeCommandKeepingDirection) {
-  const ReactionWheelArray w(config(pyramid_wheel_axes(40.0)));
+  const ReactionWheelArray w(config(pyramidWheelAxes(40.0)));
   const Eigen::Vector3d m(3e-3, -1e-3, 2e-3);
   const WheelCommand c = w.distribute(m);
   EXPECT_TRUE(c.saturated);
@@ -54,7 +54,7 @@ TEST(ReactionWheels, SaturationScalesTheWholeCommandKeepingDirection) {
 }
 
 TEST(ReactionWheels, DeadBandZeroesSmallWheelTorques) {
-  const ReactionWheelArray w(config(orthogonal_wheel_axes()));
+  const ReactionWheelArray w(config(orthogonalWheelAxes()));
   const WheelCommand c = w.distribute(Eigen::Vector3d(5e-8, -9e-8, 2e-7));
   EXPECT_EQ(c.motor_torque_N_m(0), 0.0);
   EXPECT_EQ(c.motor_torque_N_m(1), 0.0);
@@ -63,19 +63,19 @@ TEST(ReactionWheels, DeadBandZeroesSmallWheelTorques) {
 }
 
 TEST(ReactionWheels, MomentumLimitStopsFurtherAcceleration) {
-  const ReactionWheelArray w(config(orthogonal_wheel_axes()));
+  const ReactionWheelArray w(config(orthogonalWheelAxes()));
   WheelVector h(3), tau(3);
   h << 0.01, -0.01, 0.005;
   tau << 1e-4, -1e-4, 1e-4;
   bool limited = false;
-  WheelVector rate = w.momentum_rate(tau, h, &limited);
+  WheelVector rate = w.momentumRate(tau, h, &limited);
   EXPECT_TRUE(limited);
   EXPECT_EQ(rate(0), 0.0);
   EXPECT_EQ(rate(1), 0.0);
   EXPECT_EQ(rate(2), 1e-4);
   tau << -1e-4, 1e-4, 0.0;  // back off the limit is allowed
   limited = false;
-  rate = w.momentum_rate(tau, h, &limited);
+  rate = w.momentumRate(tau, h, &limited);
   EXPECT_FALSE(limited);
   EXPECT_EQ(rate(0), -1e-4);
   EXPECT_EQ(rate(1), 1e-4);

@@ -42,7 +42,7 @@ struct TorqueFree {
   AttitudeRate operator()(double, const AttitudeState& s) const {
     AttitudeRate d;
     d.q_body_from_eci_wxyz = quatRateFromAngularVelocity(s.q_body_from_eci_wxyz, s.w_body_eci_rad_s);
-    d.w_body_eci_rad_s = body.angular_acceleration(s.w_body_eci_rad_s, h_wheels, Eigen::Vector3d::Zero());
+    d.w_body_eci_rad_s = body.angularAcceleration(s.w_body_eci_rad_s, h_wheels, Eigen::Vector3d::Zero());
     d.h_wheels_N_m_s = WheelVector(0);
     return d;
   }
@@ -51,19 +51,19 @@ struct TorqueFree {
 void check_conservation(const Eigen::Vector3d& h_wheels) {
   const TorqueFree f{RigidBody(seed_inertia()), h_wheels};
   AttitudeState x;
-  x.set_quaternion(Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized());
+  x.setQuaternion(Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized());
   x.w_body_eci_rad_s = Eigen::Vector3d(0.05, -0.03, 0.04);
   x.h_wheels_N_m_s = WheelVector(0);
   auto l_eci = [&](const AttitudeState& s) {
     return Eigen::Vector3d(s.quaternion().conjugate() *
-                           f.body.angular_momentum_body(s.w_body_eci_rad_s, h_wheels));
+                           f.body.angularMomentumBody(s.w_body_eci_rad_s, h_wheels));
   };
   const double e0 = f.body.kinetic_energy_J(x.w_body_eci_rad_s);
   const Eigen::Vector3d l0 = l_eci(x);
   const double h = 0.01;
   double max_q_dev = 0.0;
   for (int i = 0; i < 100000; ++i) {  // 1000 s
-    x = rk4_step(x, i * h, h, f);
+    x = rk4Step(x, i * h, h, f);
     max_q_dev = std::max(max_q_dev, std::abs(x.q_body_from_eci_wxyz.norm() - 1.0));
   }
   EXPECT_LT(std::abs(f.body.kinetic_energy_J(x.w_body_eci_rad_s) - e0) / e0, 1e-9);
@@ -82,7 +82,7 @@ TEST(RigidBody, TorqueFreeWithConstantWheelMomentumConservesBoth) {
 TEST(RigidBody, AngularAccelerationIsEq6) {
   const RigidBody b(seed_inertia());
   const Eigen::Vector3d w(0.1, 0.2, -0.1), h(0.01, 0.0, -0.02), m(1e-3, -2e-3, 5e-4);
-  const Eigen::Vector3d wd = b.angular_acceleration(w, h, m);
+  const Eigen::Vector3d wd = b.angularAcceleration(w, h, m);
   // K' + w x K = M with K = J w + h and h constant.
   EXPECT_LT((seed_inertia() * wd + w.cross(seed_inertia() * w + h) - m).norm(), 1e-15);
 }

@@ -55,8 +55,8 @@ TEST(RouteSimulation, ErrorsStayWithinTheAnalyticBoundsOnTheDemoRoute) {
   const Demo& d = demo();
   for (int k : {0, 1, 2}) {
     const RouteSimulation s = simulateRoute(d.mission, *d.plan, imagingRoute(*d.plan, k));
-    const double att_bound = s.analysis.bounds.attitude_norm_rad();
-    const double rate_bound = s.analysis.bounds.rate_norm_rad_s();
+    const double att_bound = s.analysis.bounds.attitudeNorm_rad();
+    const double rate_bound = s.analysis.bounds.rateNorm_rad_s();
     std::printf("route %d: max attitude %.3e rad (bound %.3e), max rate %.3e rad/s (bound %.3e), "
                 "saturated %.3f, pointing %.3f m (estimate %.3f)\n",
                 k, s.figures.max_attitude_error_rad, att_bound, s.figures.max_rate_error_rad_s, rate_bound,

@@ -67,7 +67,8 @@ nlohmann::json simulationSummaryJson(const std::vector<RouteSimulation>& sims) {
       routes.push_back(r);
       continue;
     }
-    for (const auto& [key, value] : analysisJson(s.analysis).items()) {
+    const nlohmann::json analysis = analysisJson(s.analysis);  // items() must not outlive it
+    for (const auto& [key, value] : analysis.items()) {
       const double v = value.get<double>();
       if (!top.contains(key)) top[key] = v;
       else if (smallestIsWorst(key)) top[key] = std::min(top[key].get<double>(), v);

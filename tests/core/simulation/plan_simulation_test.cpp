@@ -92,8 +92,9 @@ TEST(PlanSimulation, RouteAfterASlewStartsFromTheCarriedTrackingErrors) {
   const ClosedLoopSample& start = d.sims[k].rows.front().loop;
   EXPECT_LT(start.attitude_error_rad, 0.1 * initial_rad);
   // The error at the route's start continues the slew's (one step later), not a reset.
+  // |d|alpha|/dt| <= |omega - A omega_ref|: over one step the angle moves by about rate * dt.
   EXPECT_NEAR(start.attitude_error_rad, before.attitude_error_rad,
-              0.5 * (before.rate_error_rad_s + start.rate_error_rad_s) * 0.1 + 1e-9);
+              1.5 * std::max(before.rate_error_rad_s, start.rate_error_rad_s) * 0.1 + 1e-9);
   // Simulated alone, the same route starts from the initial error instead.
   const RouteSimulation alone = simulateRoute(d.mission, *d.plan, d.plan->routes()[k]);
   EXPECT_NEAR(alone.rows.front().loop.attitude_error_rad, initial_rad, 1e-9);

@@ -5,6 +5,7 @@
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   return()
 endif()
+cmake_policy(SET CMP0054 NEW)
 file(STRINGS ${CSV} lines)
 set(sequence "")
 set(last "")

@@ -23,7 +23,7 @@ add_test(NAME cli_simulate_whole_mission_through_slews
                  -P ${CMAKE_CURRENT_LIST_DIR}/sim_plan_check.cmake)
 set_tests_properties(cli_simulate_whole_mission_through_slews PROPERTIES LABELS cli DEPENDS cli_simulate_whole_mission)
 add_test(NAME cli_simulate_whole_mission_summary_keys
-         COMMAND ${CMAKE_COMMAND} -DFILE=${VIZIR_SIM_WORK}/summary_all.json -P ${CMAKE_CURRENT_LIST_DIR}/summary_keys.cmake)
+         COMMAND ${CMAKE_COMMAND} -DFILE=${VIZIR_SIM_WORK}/summary_all.json -DNO_BOUND_CHECK=1 -P ${CMAKE_CURRENT_LIST_DIR}/summary_keys.cmake)
 set_tests_properties(cli_simulate_whole_mission_summary_keys PROPERTIES LABELS cli DEPENDS cli_simulate_whole_mission)
 add_test(NAME cli_simulate_help COMMAND ${VIZIR_CLI} simulate --help)
 set_tests_properties(cli_simulate_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: vizir-cli simulate SCENARIO" LABELS cli)

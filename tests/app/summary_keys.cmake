@@ -14,6 +14,12 @@ foreach(key max_pointing_error_m max_imv_long_error_mm_s max_imv_trans_error_mm_
     message(FATAL_ERROR "${FILE}: key ${key} missing or not a number (${err})")
   endif()
 endforeach()
+# -DNO_BOUND_CHECK=1: a whole-mission run, whose routes after a slew start from the slew's
+# tracking error, not from the aligned start the 000 §3.3 bound assumes.
+if(NO_BOUND_CHECK)
+  message(STATUS "ok: summary keys")
+  return()
+endif()
 string(JSON max GET "${json}" max_attitude_error_arcsec)
 string(JSON bound GET "${json}" bound_attitude_error_arcsec)
 if(max GREATER bound)

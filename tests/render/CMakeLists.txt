@@ -2,7 +2,8 @@
 # against tests/data/render/. Run headless through the project's osmesa plugin.
 file(GLOB VIZIR_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
-add_executable(vizir_render_tests ${VIZIR_RENDER_TEST_SOURCES})
+add_executable(vizir_render_tests ${VIZIR_RENDER_TEST_SOURCES}
+               ${PROJECT_SOURCE_DIR}/tests/ui/image_compare.cpp)
 target_link_libraries(vizir_render_tests PRIVATE vizir_render Qt6::Widgets Qt6::OpenGL
                       GTest::gtest)
 target_compile_definitions(vizir_render_tests PRIVATE VIZIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -50,6 +50,7 @@ SceneBuilder::SceneBuilder(const Mission& mission, std::shared_ptr<const Guidanc
   env_ = std::make_unique<GuidanceEnvironment>(mission, lo, hi);
   const Rgb route_colour{0.2f, 0.8f, 1.0f};
   for (const RouteGuidance& r : plan_->routes()) {
+    if (r.route_index < 0) continue;  // a slew: no ground route
     GroundPolyline line;
     line.colour = route_colour;
     const int n = std::max(2, static_cast<int>((r.t1_s - r.t0_s) / 1.0));
@@ -142,6 +143,11 @@ SceneState SceneBuilder::at(double t_s) const {
     const GuidanceSample g = plan_->sample(*r, t_s);
     s.guided = true;
     s.q_cam_from_eci = g.q_cam_from_eci;
+  }
+  if (r && r->route_index < 0) {  // a slew between routes (route -1): attitude only
+    s.overlay.push_back("slew to the next route");
+  } else if (r) {
+    const GuidanceSample g = plan_->sample(*r, t_s);
     addFootprints(s, g, *r);
     addSwath(s, *r, t_s);
     const LawKind law = mission_.routes.at(r->route_index).law;

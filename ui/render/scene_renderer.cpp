@@ -54,6 +54,10 @@ SceneRenderer::SceneRenderer(QSize size, QObject* parent)
     : QObject(parent), d_(std::make_unique<Impl>()), size_(size) {
   d_->surface.setFormat(QSurfaceFormat::defaultFormat());
   d_->surface.create();
+  // Manual run mode: each processFrame() runs one frame of the aspects when we ask for it
+  // (the automatic loop ticks on a timer and added ~90 ms of latency per captured frame,
+  // measured at 160x90 where the pixels cost nothing).
+  d_->engine.setRunMode(Qt3DCore::QAspectEngine::Manual);
   d_->engine.registerAspect(new QRenderAspect());
   d_->root = new Qt3DCore::QEntity;
 
@@ -111,6 +115,7 @@ void SceneRenderer::renderAsync(const SceneState& scene, const ViewSettings& vie
   d_->busy = true;
   d_->scene->update(scene, view, double(size_.width()) / size_.height(), d_->camera);
   QRenderCaptureReply* reply = d_->capture->requestCapture(QRect(QPoint(), size_));
+  pump();
   connect(reply, &QRenderCaptureReply::completed, this, [this, reply, done]() {
     QImage img = reply->image().convertToFormat(QImage::Format_RGB32);
     reply->deleteLater();
@@ -122,6 +127,12 @@ void SceneRenderer::renderAsync(const SceneState& scene, const ViewSettings& vie
       next();
     }
   });
+}
+
+void SceneRenderer::pump() {  // frames until the capture completed (its slot clears busy)
+  if (!d_->busy) return;
+  d_->engine.processFrame();
+  QTimer::singleShot(0, this, &SceneRenderer::pump);
 }
 
 QImage SceneRenderer::render(const SceneState& scene, const ViewSettings& view) {

@@ -42,6 +42,7 @@ class SceneRenderer : public QObject {
   QString glDescription() const;
 
  private:
+  void pump();
   struct Impl;
   std::unique_ptr<Impl> d_;
   QSize size_;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <gtest/gtest.h>
 
 #include "core/earth/ellipsoid.hpp"
@@ -37,10 +38,23 @@ const Demo& demo() {
   return d;
 }
 
-SceneRenderer& renderer(QSize size = {160, 90}) {
-  static SceneRenderer r(size);
-  r.resize(size);
+std::unique_ptr<SceneRenderer>& rendererSlot() {
+  static std::unique_ptr<SceneRenderer> r;
   return r;
+}
+
+// The renderer must go before the QApplication (a static one crashed at exit).
+struct ReleaseRenderer : testing::Environment {
+  void TearDown() override { rendererSlot().reset(); }
+};
+[[maybe_unused]] testing::Environment* const kReleaseRenderer =
+    testing::AddGlobalTestEnvironment(new ReleaseRenderer);
+
+SceneRenderer& renderer(QSize size = {160, 90}) {
+  auto& r = rendererSlot();
+  if (!r) r = std::make_unique<SceneRenderer>(size);
+  r->resize(size);
+  return *r;
 }
 
 QString reference(const char* name) {

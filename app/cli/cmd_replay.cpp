@@ -83,7 +83,12 @@ const CommandRegistration kReplay{Command{
     "(two-body + J2 from both neighbouring samples, blended) and attitudes by a C2 spline of\n"
     "MRPs. --step: output step (default: the telemetry period). --max-gap-s: longer gaps are\n"
     "left empty with gap = 1 (default 3 periods). Gaps, outliers, duplicates, out-of-order\n"
-    "times, sign flips and dropped samples are reported on stderr with their times.\n",
+    "times, sign flips and dropped samples are reported on stderr with their times.\n"
+    "replay.csv: the columns of interfaces.md (t_s ... gap), then ours: q_orbital_from_eci_w,x,y,z\n"
+    "(the orbital frame of seed 002 §2.1.4 by TRIAD from r, v: X_o forward, Y_o radial, Z_o the\n"
+    "negative orbit normal; empty without a position), sun_eci_x,y,z and moon_eci_x,y,z (unit\n"
+    "directions; the Sun geocentric, the Moon from the spacecraft), sun_orbital_x,y,z and\n"
+    "moon_orbital_x,y,z (the same in orbital axes); empty without a position or an epoch.\n",
     runReplay}};
 
 }  // namespace

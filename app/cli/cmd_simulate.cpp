@@ -1,4 +1,5 @@
 // vizir-cli simulate SCENARIO --out sim.csv [--step S] [--route N] [--summary summary.json]
+//   [--format csv|aem|oem] [--telemetry tm.csv [synth-telemetry's noise, period, gaps, seed]]
 //   [--monte-carlo N --seed S [--shard i/n] ...] (Monte Carlo: cmd_simulate_mc.cpp)
 #include <iostream>
 
@@ -10,18 +11,54 @@
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/sim_csv.hpp"
 #include "core/simulation/sim_summary.hpp"
+#include "core/simulation/sim_truth.hpp"
+#include "core/telemetry/aem.hpp"
+#include "core/telemetry/oem.hpp"
+#include "core/telemetry/telemetry_csv.hpp"
+#include "app/cli/telemetry_input.hpp"
 
 namespace vizir::cli {
 namespace {
 
+/// The simulated motion as a CCSDS AEM (the actual q_cam_from_eci, REF_FRAME_B = INSTRUMENT_1 =
+/// the camera, one segment per route, as `guidance --format aem`) or OEM (the orbit at the rows).
+std::string simCcsdsText(const std::vector<RouteSimulation>& sims, const Mission& mission,
+                         const std::string& format) {
+  const JulianDate2 epoch = missionEpochUtc(mission);
+  if (format == "aem") {
+    std::vector<std::vector<AemAttitude>> segments;
+    for (const RouteSimulation& sim : sims) {
+      segments.emplace_back();
+      for (const SimRow& row : sim.rows) segments.back().push_back({row.actual.t_s, row.actual.q_cam_from_eci});
+    }
+    return aemText(segments, epoch, "VIZIR", "INSTRUMENT_1",
+                   "vizir simulation: INSTRUMENT_1 is the camera frame (+Z boresight, +X along the "
+                   "detector columns), the simulated attitude q_cam_from_eci; one segment per route");
+  }
+  std::vector<OemState> states;
+  for (const RouteSimulation& sim : sims)
+    for (const SimRow& row : sim.rows)
+      if (states.empty() || row.actual.t_s > states.back().t_s) states.push_back({row.actual.t_s, row.actual.eci});
+  return oemText(states, epoch, "VIZIR");
+}
+
 int runSimulate(const std::vector<std::string>& argv) {
-  const Args args(argv, simulateValueOptions(), {});
+  const Args args(argv, simulateValueOptions(), {"sign-flips"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli simulate SCENARIO --out sim.csv (see --help)");
   const Mission mission = loadMission(args.positional()[0]);
   GuidanceOptions goptions;
   if (args.has("route")) goptions.only_route = args.integer("route", 0, 0, 1 << 20);
-  if (args.has("monte-carlo")) return runMonteCarlo(args, mission, goptions);
+  const std::string format = args.value("format").value_or("csv");
+  if (format != "csv" && format != "aem" && format != "oem")
+    throw InputError("--format: expected csv, aem or oem, got '" + format + "'");
+  if (args.has("monte-carlo")) {
+    if (args.has("telemetry") || args.has("format"))
+      throw InputError("--telemetry and --format are for a single simulation, not --monte-carlo");
+    return runMonteCarlo(args, mission, goptions);
+  }
+  std::optional<SynthOptions> synth;
+  if (args.has("telemetry")) synth = synthOptionsFromArgs(args);
 
   SimulationOptions options;
   if (args.has("step")) options.output_step_s = args.number("step", 0.0, 1e-4, 3600.0);
@@ -41,14 +78,24 @@ int runSimulate(const std::vector<std::string>& argv) {
       throw;
     }
   }
-  AtomicOutputFile out(out_path);
-  writeCsvHeader(out.stream(), simCsvColumns());
-  for (const RouteSimulation& s : sims)
-    for (const SimRow& row : s.rows) writeCsvRow(out.stream(), simCsvRow(row, plan->environment().camera()));
-  if (const auto summary = args.value("summary")) {
-    // Both files appear together: the summary is renamed first, the CSV right after.
-    writeFileAtomic(*summary, simulationSummaryJson(sims).dump(2) + "\n");
+  // Every file is written complete before any is renamed into place; the main output is last.
+  std::string tm_text;
+  if (synth) {
+    const SimulationTruth truth = simulationTruth(*plan, sims);
+    synth->t0_s = truth.t0_s;
+    synth->t1_s = truth.t1_s;
+    tm_text = telemetryCsvText(synthesizeTelemetry(truth.truth, *synth, missionEpochUtc(mission)));
   }
+  AtomicOutputFile out(out_path);
+  if (format == "csv") {
+    writeCsvHeader(out.stream(), simCsvColumns());
+    for (const RouteSimulation& s : sims)
+      for (const SimRow& row : s.rows) writeCsvRow(out.stream(), simCsvRow(row, plan->environment().camera()));
+  } else {
+    out.stream() << simCcsdsText(sims, mission, format);
+  }
+  if (const auto summary = args.value("summary")) writeFileAtomic(*summary, simulationSummaryJson(sims).dump(2) + "\n");
+  if (synth) writeFileAtomic(args.require("telemetry"), tm_text);
   out.commit();
   endProgress();
   return 0;
@@ -57,7 +104,10 @@ int runSimulate(const std::vector<std::string>& argv) {
 const CommandRegistration kSimulate{Command{
     "simulate", "closed-loop attitude simulation along the guidance (CSV, summary JSON, Monte Carlo)",
     "usage: vizir-cli simulate SCENARIO [--out sim.csv] [--step S] [--route N]\n"
-    "                          [--summary summary.json]\n"
+    "                          [--summary summary.json] [--format csv|aem|oem]\n"
+    "                          [--telemetry tm.csv [--period-s P] [--noise-position-m 5]\n"
+    "                           [--noise-velocity-m-s 0.05] [--noise-attitude-arcsec 10]\n"
+    "                           [--gaps FROM:TO,...] [--seed S] [--sign-flips]]\n"
     "       vizir-cli simulate SCENARIO --monte-carlo N [--seed S] [--shard i/n]\n"
     "                          [--out runs.csv] [--summary percentiles.json] [spreads]\n\n"
     "Simulates the attitude control loop (seed 000: rigid body, wheels or ideal torquer, PD\n"
@@ -68,7 +118,14 @@ const CommandRegistration kSimulate{Command{
     "sim.csv has the columns of guidance.csv with the simulated attitude, then torques,\n"
     "disturbances, wheel momentum, pointing and IMV errors (README). --step S: output every S\n"
     "seconds, a multiple of controller.period_s (default: the period). --summary writes the\n"
-    "figures of interfaces.md beside the analytic bounds and estimates of 000 §3.3-3.5.\n\n"
+    "figures of interfaces.md beside the analytic bounds and estimates of 000 §3.3-3.5.\n"
+    "--format aem writes the simulated camera attitude q_cam_from_eci as a CCSDS AEM\n"
+    "(INSTRUMENT_1 = the camera, one segment per route), --format oem the orbit at the output\n"
+    "rows, as `vizir-cli guidance --format` does. --telemetry tm.csv also writes telemetry (the\n"
+    "format of interfaces.md) synthesised from the SIMULATED body attitude (quintic Hermite\n"
+    "between the output rows) and the orbit every P seconds (default 1) over the simulated\n"
+    "span, with the noise, gaps and seed of `vizir-cli synth-telemetry`; no attitude between\n"
+    "routes (slews are not simulated).\n\n"
     + monteCarloUsage(),
     runSimulate}};
 

@@ -1,7 +1,5 @@
 // vizir-cli synth-telemetry SCENARIO --out tm.csv [--period-s P] [--noise-position-m N]
 //   [--noise-velocity-m-s N] [--noise-attitude-arcsec N] [--gaps A:B,C:D] [--seed S] [--sign-flips]
-#include <sstream>
-
 #include "app/cli/command.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/telemetry_input.hpp"
@@ -15,40 +13,14 @@
 namespace vizir::cli {
 namespace {
 
-std::vector<std::pair<double, double>> parseGaps(const std::string& text) {
-  std::vector<std::pair<double, double>> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    const auto colon = item.find(':');
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
-      size_t used = 0;
-      const double a = std::stod(item.substr(0, colon), &used);
-      const double b = std::stod(item.substr(colon + 1));
-      if (!(b > a)) throw std::invalid_argument("empty");
-      out.emplace_back(a, b);
-    } catch (const std::exception&) {
-      throw InputError("--gaps: '" + item + "' is not FROM_S:TO_S with TO_S > FROM_S");
-    }
-  }
-  return out;
-}
-
 int runSynth(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "period-s", "noise-position-m", "noise-velocity-m-s",
-                         "noise-attitude-arcsec", "gaps", "seed"},
-                  {"sign-flips"});
+  std::set<std::string> value_options = synthValueOptions();
+  value_options.insert("out");
+  const Args args(argv, value_options, {"sign-flips"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli synth-telemetry SCENARIO --out tm.csv (see --help)");
   const Mission mission = loadMission(args.positional()[0]);
-  SynthOptions o;
-  o.period_s = args.number("period-s", 1.0, 1e-3, 86400.0);
-  o.noise_position_m = args.number("noise-position-m", 5.0, 0.0, 1e7);
-  o.noise_velocity_m_s = args.number("noise-velocity-m-s", 0.05, 0.0, 1e4);
-  o.noise_attitude_arcsec = args.number("noise-attitude-arcsec", 10.0, 0.0, 1e6);
-  if (args.has("gaps")) o.gaps_s = parseGaps(args.require("gaps"));
-  o.seed = static_cast<unsigned>(args.integer("seed", 1, 0, 1 << 30));
-  o.random_sign_flips = args.has("sign-flips");
+  SynthOptions o = synthOptionsFromArgs(args);
   const auto plan = GuidancePlan::compute(mission, {}, terminalProgress("synth-telemetry"));
   endProgress();
   if (plan->routes().empty()) throw InputError(args.positional()[0] + ": no routes to synthesise");

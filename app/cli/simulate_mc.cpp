@@ -30,7 +30,9 @@ std::pair<int, int> parseShard(const std::string& text) {
 
 std::set<std::string> simulateValueOptions() {
   return {"out", "step", "route", "summary", "monte-carlo", "seed", "shard", "threads",
-          "inertia-spread", "attitude-spread-deg", "rate-spread-deg-s", "density-spread"};
+          "inertia-spread", "attitude-spread-deg", "rate-spread-deg-s", "density-spread",
+          "format", "telemetry", "period-s", "noise-position-m", "noise-velocity-m-s",
+          "noise-attitude-arcsec", "gaps"};
 }
 
 std::string monteCarloUsage() {

@@ -6,6 +6,9 @@
 #include <limits>
 
 #include "core/earth/constants.hpp"
+#include "core/earth/moon.hpp"
+#include "core/earth/sun.hpp"
+#include "core/frames/orbital_frame.hpp"
 #include "core/math/mrp.hpp"
 #include "core/orbit/make_ephemeris.hpp"
 #include "core/time/time_scales.hpp"
@@ -55,6 +58,7 @@ const Run* findRun(const std::vector<Run>& rs, double t) {
 TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions& o) {
   TelemetryReplay rp;
   rp.epoch_utc_ = tm.epoch_utc;
+  if (rp.epoch_utc_) rp.clock_.emplace(*rp.epoch_utc_);
   const PositionSeries pos = cleanPositions(tm, rp.events_);
   const AttitudeSeries att = cleanAttitudes(tm, rp.events_);
   rp.has_pos_ = !pos.t_s.empty();
@@ -163,6 +167,18 @@ ReplaySample TelemetryReplay::at(double t_s) const {
     } else {
       out.gap = true;
     }
+  }
+  if (out.has_position && out.eci.r_m.cross(out.eci.v_m_s).norm() > 0.0) {
+    out.has_orbital_frame = true;
+    out.q_orbital_from_eci = q_orbital_from_frame_triad(out.eci.r_m, out.eci.v_m_s);
+  }
+  if (clock_ && out.has_orbital_frame) {
+    const JulianDate2 tt = clock_->tt(t_s);
+    out.has_sky = true;
+    out.sun_eci = sunDirectionEci(tt);
+    out.moon_eci = moonDirectionFrom(out.eci.r_m, tt);
+    out.sun_orbital = out.q_orbital_from_eci * out.sun_eci;
+    out.moon_orbital = out.q_orbital_from_eci * out.moon_eci;
   }
   return out;
 }

@@ -4,6 +4,11 @@
 // smooth = true) -> interpolate: positions with velocities by the orbit-aware blend
 // (orbit_blend.hpp), positions alone by the C2 cubic spline, attitudes by the MRP spline
 // (attitude_spline.hpp). Immutable once built; at() is const and thread-safe.
+// Each sample also carries what a view of the replay needs: the orbital frame of 002 §2.1.4 by
+// TRIAD from the replayed r, v (core/frames/orbital_frame.hpp, as 001 derives it from GNSS), and,
+// when the telemetry has an epoch, the Sun (core/earth/sun.hpp, geocentric: its parallax from
+// LEO is < 5e-5 rad) and the Moon (core/earth/moon.hpp, seen FROM the spacecraft: ~1 deg of
+// parallax at LEO) as unit vectors in ECI and in the orbital frame.
 #pragma once
 
 #include <optional>
@@ -15,6 +20,7 @@
 #include "core/telemetry/telemetry.hpp"
 #include "core/telemetry/telemetry_clean.hpp"
 #include "core/telemetry/telemetry_smoothing.hpp"
+#include "core/time/time_scales.hpp"
 
 namespace vizir {
 
@@ -32,6 +38,14 @@ struct ReplaySample {
   bool gap = false;  ///< t lies in a gap of a block that the telemetry has
   StateEci eci;
   AttitudeState attitude;
+  /// has_position and r x v != 0: the orbital frame (X_o forward, Y_o radial, Z_o = -normal).
+  bool has_orbital_frame = false;
+  Eigen::Quaterniond q_orbital_from_eci = Eigen::Quaterniond::Identity();
+  /// An epoch (for the Sun) and has_orbital_frame (for the Moon from the spacecraft and the
+  /// orbital axes): unit directions.
+  bool has_sky = false;
+  Eigen::Vector3d sun_eci = Eigen::Vector3d::Zero(), moon_eci = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sun_orbital = Eigen::Vector3d::Zero(), moon_orbital = Eigen::Vector3d::Zero();
 };
 
 /// What the replay found per block.
@@ -64,6 +78,7 @@ class TelemetryReplay {
     double t0 = 0.0, t1 = 0.0;
   };
   std::optional<JulianDate2> epoch_utc_;
+  std::optional<MissionClock> clock_;  ///< of epoch_utc_, for the Sun and Moon
   std::vector<PositionRun> pos_runs_;
   std::vector<AttitudeRun> att_runs_;
   bool has_pos_ = false, has_att_ = false;

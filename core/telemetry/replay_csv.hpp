@@ -1,7 +1,10 @@
 // replay.csv (interfaces.md "Telemetry files"): t_s, time_utc, r_eci_*_m, v_eci_*_m_s,
 // q_body_from_eci_*, w_body_eci_*_rad_s, gap. A block absent at t (in a gap, or not in the
 // telemetry) leaves its fields empty; gap = 1 when t lies in a gap of a block the telemetry has.
-// time_utc is empty when the telemetry has relative times and no epoch.
+// time_utc is empty when the telemetry has relative times and no epoch. Then ours: the orbital
+// frame q_orbital_from_eci_{w,x,y,z} (TRIAD from r, v; empty without a position), the unit
+// directions sun_eci_*, moon_eci_* (the Moon from the spacecraft), sun_orbital_*, moon_orbital_*
+// (empty without a position or without an epoch).
 #pragma once
 
 #include <string>

@@ -37,3 +37,28 @@ add_test(NAME cli_mc_merge_equals_whole_study
          COMMAND ${CMAKE_COMMAND} -DCLI=${VIZIR_CLI} -DSCENARIO=${VIZIR_DEMO} -DWORK=${VIZIR_SIM_WORK}/mc
                  -P ${CMAKE_CURRENT_LIST_DIR}/mc_merge_check.cmake)
 set_tests_properties(cli_mc_merge_equals_whole_study PROPERTIES LABELS cli)
+
+# simulate --telemetry (synthesised from the simulated attitude) and --format aem|oem, read back
+# by replay.
+add_test(NAME cli_simulate_telemetry
+         COMMAND ${VIZIR_CLI} simulate ${VIZIR_DEMO} --route 1 --step 0.5 --out ${VIZIR_SIM_WORK}/sim_tm.csv
+                 --telemetry ${VIZIR_SIM_WORK}/sim_tm_telemetry.csv --period-s 2 --gaps 730:740 --seed 5)
+set_tests_properties(cli_simulate_telemetry PROPERTIES LABELS cli FIXTURES_SETUP sim_tm)
+vizir_cli_expect(cli_replay_sim_telemetry 0 "attitude: [0-9]+ samples, period 2 s.*gap of 1[02] s" replay
+                 ${VIZIR_SIM_WORK}/sim_tm_telemetry.csv --scenario ${VIZIR_DEMO} --out ${VIZIR_SIM_WORK}/sim_tm_replay.csv)
+set_tests_properties(cli_replay_sim_telemetry PROPERTIES FIXTURES_REQUIRED sim_tm)
+add_test(NAME cli_simulate_aem COMMAND ${VIZIR_CLI} simulate ${VIZIR_DEMO} --route 1 --step 1 --format aem
+         --out ${VIZIR_SIM_WORK}/sim.aem)
+set_tests_properties(cli_simulate_aem PROPERTIES LABELS cli FIXTURES_SETUP sim_ccsds)
+add_test(NAME cli_simulate_oem COMMAND ${VIZIR_CLI} simulate ${VIZIR_DEMO} --route 1 --step 1 --format oem
+         --out ${VIZIR_SIM_WORK}/sim.oem)
+set_tests_properties(cli_simulate_oem PROPERTIES LABELS cli FIXTURES_SETUP sim_ccsds)
+vizir_cli_expect(cli_replay_sim_ccsds 0 "position: [0-9]+ samples, period 1 s.*attitude: [0-9]+ samples, period 1 s, 1 run"
+                 replay ${VIZIR_SIM_WORK}/sim.oem --attitude ${VIZIR_SIM_WORK}/sim.aem --out ${VIZIR_SIM_WORK}/sim_ccsds_replay.csv)
+set_tests_properties(cli_replay_sim_ccsds PROPERTIES FIXTURES_REQUIRED sim_ccsds)
+vizir_cli_expect(cli_simulate_bad_format 2 "--format: expected csv, aem or oem, got 'xml'" simulate ${VIZIR_DEMO}
+                 --format xml --out ${VIZIR_SIM_WORK}/never.csv)
+vizir_cli_expect(cli_simulate_bad_gaps 2 "--gaps: '9:3' is not FROM_S:TO_S" simulate ${VIZIR_DEMO} --route 1
+                 --telemetry ${VIZIR_SIM_WORK}/never_tm.csv --gaps 9:3 --out ${VIZIR_SIM_WORK}/never.csv)
+vizir_cli_expect(cli_simulate_mc_telemetry 2 "--telemetry and --format are for a single simulation" simulate
+                 ${VIZIR_DEMO} --monte-carlo 2 --telemetry ${VIZIR_SIM_WORK}/never_tm.csv --out ${VIZIR_SIM_WORK}/never.csv)

@@ -8,6 +8,8 @@
 #include <cstdio>
 
 #include "core/earth/constants.hpp"
+#include "core/earth/moon.hpp"
+#include "core/earth/sun.hpp"
 #include "core/frames/orbital_frame.hpp"
 #include "core/orbit/kepler_ephemeris.hpp"
 #include "core/orbit/keplerian_elements.hpp"
@@ -208,6 +210,44 @@ TEST(TelemetryReplay, OrbitAwareReplayOfHourlyIssSamplesStaysOnTheOrbit) {
   EXPECT_LT(worst, 2000.0);
   EXPECT_GT(min_radius, 6378137.0 + 350e3);  // ISS at ~410-420 km: never through the Earth
   EXPECT_LT(max_radius, 6378137.0 + 450e3);
+}
+
+TEST(TelemetryReplay, OrbitalFrameSunAndMoonAtEachSample) {
+  Telemetry tm = synth(1.0, 0.0, 0.0);
+  EXPECT_FALSE(TelemetryReplay::build(tm).at(100.0).has_sky);  // no epoch: no Sun, no Moon
+  EXPECT_TRUE(TelemetryReplay::build(tm).at(100.0).has_orbital_frame);
+  tm.epoch_utc = JulianDate2{2460000.5, 0.25};
+  const TelemetryReplay rp = TelemetryReplay::build(tm);
+  const MissionClock clock(*tm.epoch_utc);
+  const Truth truth;
+  double worst_frame = 0.0;
+  for (double t = 3.3; t < 1200.0; t += 97.1) {
+    const ReplaySample s = rp.at(t);
+    ASSERT_TRUE(s.has_orbital_frame && s.has_sky);
+    const StateEci x = truth.state(t);
+    const Eigen::Matrix3d R = R_orbital_from_frame(x.r_m, x.v_m_s);
+    worst_frame = std::max(worst_frame, s.q_orbital_from_eci.angularDistance(Eigen::Quaterniond(R)));
+    // Y_o is radial: the orbital frame maps r-hat onto +Y.
+    EXPECT_LT((s.q_orbital_from_eci * s.eci.r_m.normalized() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+    EXPECT_LT((s.sun_eci - sunDirectionEci(clock.tt(t))).norm(), 1e-15);
+    EXPECT_LT((s.moon_eci - moonDirectionFrom(s.eci.r_m, clock.tt(t))).norm(), 1e-15);
+    // Orbital axes: the direction-cosine matrix of the replayed r, v (not TRIAD) gives the same.
+    const Eigen::Matrix3d R_replayed = R_orbital_from_frame(s.eci.r_m, s.eci.v_m_s);
+    EXPECT_LT((s.sun_orbital - R_replayed * s.sun_eci).norm(), 1e-12);
+    EXPECT_LT((s.moon_orbital - R_replayed * s.moon_eci).norm(), 1e-12);
+    EXPECT_NEAR(s.sun_orbital.norm(), 1.0, 1e-12);
+  }
+  std::printf("[ figures ] noise-free replay orbital frame vs truth: max %.2e rad\n", worst_frame);
+  EXPECT_LT(worst_frame, 1e-6);  // rad: the replayed orbit's error, not the frame's
+}
+
+TEST(TelemetryReplay, NoOrbitalFrameWithoutPositions) {
+  Telemetry tm = synth(1.0, 0.0, 0.0);
+  for (TelemetrySample& s : tm.samples) s.has_position = s.has_velocity = false;
+  tm.epoch_utc = JulianDate2{2460000.5, 0.25};
+  const ReplaySample s = TelemetryReplay::build(tm).at(100.0);
+  EXPECT_TRUE(s.has_attitude);
+  EXPECT_FALSE(s.has_orbital_frame || s.has_sky);
 }
 
 }  // namespace

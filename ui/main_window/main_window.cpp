@@ -43,6 +43,7 @@
 #include "ui/panels/mission_summary_panel.hpp"
 #include "ui/panels/route_panel.hpp"
 #include "ui/panels/route_table.hpp"
+#include "ui/telemetry/telemetry_feature.hpp"
 #include "ui/timeline/time_source.hpp"
 #include "ui/timeline/timeline_widget.hpp"
 #include "ui/worker/compute_controller.hpp"
@@ -92,6 +93,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   createDocks();
   createStatusBar();
   createComputation();
+  telemetry_ = new TelemetryFeature(this, fileMenu_, importAct_, viewMenu_);
 
   connect(doc_, &MissionDocument::pathChanged, this, [this] { updateTitle(); updateFileLabel(); });
   connect(doc_, &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });
@@ -143,7 +145,7 @@ void MainWindow::createActions() {
 }
 
 void MainWindow::createMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QMenu* file = fileMenu_ = menuBar()->addMenu(tr("&File"));
   file->addAction(newAct_);
   file->addAction(openAct_);
   recentMenu_ = file->addMenu(tr("Open &Recent"));

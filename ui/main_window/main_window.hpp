@@ -34,6 +34,7 @@ class MissionFormPanel;
 class PlotsPanel;
 class MissionDocument;
 class RoutePanel;
+class TelemetryFeature;
 class TimeSource;
 class TimelineWidget;
 class MissionSummaryPanel;
@@ -54,6 +55,9 @@ class MainWindow : public QMainWindow {
 
   /// Replaces the dialogs (errors, questions); tests and batch mode pass their own.
   void setPrompts(std::unique_ptr<UserPrompts> prompts);
+  UserPrompts* prompts() const { return prompts_.get(); }
+  /// File > Open Telemetry…, the Telemetry dock and its session (ui/telemetry).
+  TelemetryFeature* telemetry() const { return telemetry_; }
 
   MissionDocument* document() const { return doc_; }
   MissionSummaryPanel* summaryPanel() const { return summary_; }
@@ -128,7 +132,9 @@ class MainWindow : public QMainWindow {
   QDockWidget* messagesDock_ = nullptr;
   QPlainTextEdit* messages_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QMenu* fileMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
+  TelemetryFeature* telemetry_ = nullptr;
   QLabel* fileLabel_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* timeLabel_ = nullptr;

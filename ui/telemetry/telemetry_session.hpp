@@ -1,0 +1,60 @@
+// A loaded telemetry file in the GUI: load() reads it (CSV, OEM, AEM; the mission's epoch for
+// relative times) and builds the TelemetryReplay on a worker thread, then computes the
+// discrepancies against the current computation's guidance (every route with a plan) there too,
+// and publishes everything at once on the GUI thread (loaded() or failed()). setResult()
+// recomputes the discrepancies for a new computation. Immutable results behind shared pointers.
+#pragma once
+
+#include <QObject>
+#include <QPointer>
+#include <QStringList>
+#include <QThread>
+#include <memory>
+#include <vector>
+
+#include "ui/telemetry/telemetry_view_state.hpp"
+#include "ui/worker/guidance_worker.hpp"
+
+namespace vizir::ui {
+
+class TelemetrySession : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit TelemetrySession(QObject* parent = nullptr);
+  ~TelemetrySession() override;
+
+  /// Starts reading `path` against `result` (may be null: no discrepancies, relative times only).
+  void load(const QString& path, ComputeResultPtr result);
+  /// A new computation: the discrepancies are recomputed (off the GUI thread).
+  void setResult(ComputeResultPtr result);
+
+  bool isLoaded() const { return replay_ != nullptr; }
+  bool isBusy() const { return busy_; }
+  QString path() const { return path_; }
+  const std::shared_ptr<const TelemetryReplay>& replay() const { return replay_; }
+  const std::vector<Discrepancy>& discrepancies() const { return *discrepancies_; }
+  TelemetryViewState stateAt(double t_s) const;
+
+ signals:
+  void loaded();  ///< a replay (or new discrepancies) is in place
+  void failed(const QString& summary, const QStringList& lines);
+
+ private:
+  void run(std::function<void()> work);
+  void waitForWorker();
+
+  QString path_;
+  ComputeResultPtr result_;
+  std::shared_ptr<const TelemetryReplay> replay_;
+  std::shared_ptr<const std::vector<Discrepancy>> discrepancies_;
+  QPointer<QThread> worker_;
+  bool busy_ = false;
+};
+
+/// The discrepancies of `replay` against every route of `result` with guidance (at most
+/// max_samples over the replay's span).
+std::vector<Discrepancy> discrepanciesAgainst(const TelemetryReplay& replay, const ComputeResult& result,
+                                              size_t max_samples = 4000);
+
+}  // namespace vizir::ui

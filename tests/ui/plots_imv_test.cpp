@@ -11,6 +11,7 @@
 
 #include "core/mission/mission_json.hpp"
 #include "tests/ui/ui_test_support.hpp"
+#include "ui/imv/imv_arrows.hpp"
 #include "ui/imv/imv_field.hpp"
 #include "ui/imv/imv_view.hpp"
 #include "ui/plots/plot_data.hpp"
@@ -38,7 +39,7 @@ class PlotsImvTest : public QObject {
     QCOMPARE(d.t_s.front(), 535.0);
     QCOMPARE(d.t_s.back(), 615.0);
     QCOMPARE(d.t_s.size(), size_t(161));  // 80 s at 0.5 s
-    QCOMPARE(d.groups.size(), size_t(4));
+    QCOMPARE(d.groups.size(), size_t(9));
     const RouteOutcome& o = demo_->routes[0];
     const GuidanceSample s = o.plan->sample(*o.guidance, 535.0);
     QCOMPARE(d.groups[0].series[0].name, QStringLiteral("roll_deg"));
@@ -61,12 +62,12 @@ class PlotsImvTest : public QObject {
     panel.setResult(demo_);
     panel.setTime(720.0);  // inside route 1: the panel shows it
     QCOMPARE(panel.data().route, 1);
-    QCOMPARE(panel.tabs()->count(), 4);
+    QCOMPARE(panel.tabs()->count(), 9);  // 4 of the guidance, 5 of the closed loop
     const QString csv = tmp_.filePath("plots.csv"), png = tmp_.filePath("plots.png");
     QVERIFY(panel.exportCsv(csv));
     const QList<QByteArray> lines = test::readAll(csv).split('\n');
     QVERIFY(lines.first().startsWith("t_s,roll_deg,pitch_deg,yaw_deg,w_cam_eci_x_deg_s"));
-    QCOMPARE(lines.first().split(',').size(), 16);
+    QCOMPARE(lines.first().split(',').size(), 34);  // 16 of the guidance, 18 of the closed loop
     QCOMPARE(lines.size(), static_cast<int>(panel.data().t_s.size()) + 2);  // + header + final newline
     QCOMPARE(lines[1].split(',')[1].toDouble(), panel.data().groups[0].series[0].values[0]);
     panel.show();
@@ -97,6 +98,19 @@ class PlotsImvTest : public QObject {
     qInfo("t = 575 s: max smear longitudinal %.3f px, transverse %.3f px", f.maxSmearLong_px(),
           f.maxSmearTrans_px());
     QCOMPARE(imvFieldAt(*demo_, 650.0).route, -1);  // between routes
+    // Arrows: 7 cells an array, both ends and the centre among them; the centre's arrow is
+    // along the columns only (zero transverse residual), pointing up for a positive dVx.
+    const std::vector<ImvArrow> arrows = imvArrowSamples(f);
+    QCOMPARE(arrows.size(), size_t(21));
+    QCOMPARE(arrows[0].z_mm, f.arrays[0].cells.front().z_mm);
+    QCOMPARE(arrows[6].z_mm, f.arrays[0].cells.back().z_mm);
+    QCOMPARE(arrows[3].z_mm, 0.0);
+    QCOMPARE(arrows[3].dvx_mm_s, mid.dvx_mm_s);
+    const QPointF d = imvArrowOffset(arrows[3], 10.0);
+    QVERIFY(std::abs(d.x()) < 1e-2);
+    QCOMPARE(d.y(), -10.0 * mid.dvx_mm_s);
+    qInfo("t = 575 s: pan array centre residual dVx %.4g mm/s, left end (%.4g, %.4g) mm/s", mid.dvx_mm_s,
+          arrows[0].dvx_mm_s, arrows[0].vz_mm_s);
   }
 
   void heatmapColoursAndFollowsTime() {

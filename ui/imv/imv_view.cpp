@@ -3,6 +3,8 @@
 #include <QPainter>
 #include <algorithm>
 
+#include "ui/imv/imv_arrows.hpp"
+
 namespace vizir::ui {
 
 ImvView::ImvView(QWidget* parent) : QWidget(parent) {
@@ -82,6 +84,12 @@ void ImvView::paintEvent(QPaintEvent*) {
     p.drawText(QPointF(x1 + 6, y - 2), tr("L %1 px").arg(worstL, 0, 'f', 3));
     p.drawText(QPointF(x1 + 6, y + 11), tr("T %1 px").arg(worstT, 0, 'f', 3));
   }
+  // Residual IMV arrows (imv_arrows.hpp) from the band's centre line.
+  const double arrowScale = paintImvArrows(
+      p, imvArrowSamples(field_),
+      [&](double x_mm, double z_mm) { return QPointF(area.left() + (z_mm - zmin) * sz, toY(x_mm)); }, kArrow_px);
+  if (arrowScale > 0.0)
+    p.drawText(QPointF(width() - 250, 32), tr("arrows: residual IMV, %1 px = 1 mm/s").arg(arrowScale, 0, 'g', 3));
   // Legend.
   const double ly = height() - 18;
   double lx = 50;

@@ -1,7 +1,7 @@
 // Focal-plane heatmap of the residual IMV at the current time: every array drawn where it is
 // (z across, x up, mm), as two bands of cells, longitudinal smear above and transverse below,
 // green up to 0.3 px, amber to 0.5 px, red beyond (002 §1.2's requirement), with each array's
-// worst value. Paints an ImvField; the field is recomputed when the time or result changes.
+// worst value, and arrows of the residual image motion (imv_arrows.hpp). Paints an ImvField; the field is recomputed when the time or result changes.
 #pragma once
 
 #include <QWidget>
@@ -17,6 +17,7 @@ class ImvView : public QWidget {
  public:
   static constexpr double kGood_px = 0.3;
   static constexpr double kLimit_px = 0.5;
+  static constexpr double kArrow_px = 28.0;  ///< the longest residual IMV arrow
 
   explicit ImvView(QWidget* parent = nullptr);
   const ImvField& field() const { return field_; }

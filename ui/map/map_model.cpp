@@ -1,6 +1,7 @@
 #include "ui/map/map_model.hpp"
 
 #include <QFileInfo>
+#include <algorithm>
 #include <cmath>
 
 #include "core/earth/sun.hpp"
@@ -22,12 +23,14 @@ MapModel::MapModel(QObject* parent) : QObject(parent) {
 void MapModel::setPreview(int route, std::vector<LatLonDeg> points) {
   previewRoute_ = route;
   preview_ = std::move(points);
+  updateVisibility();
   emit changed();
 }
 
 void MapModel::clearPreview() {
   previewRoute_ = -1;
   preview_.clear();
+  updateVisibility();
   emit changed();
 }
 
@@ -42,12 +45,14 @@ void MapModel::setMission(const Mission& m) {
   if (selRoute_ >= static_cast<int>(m.routes.size())) select(-1);
   if (selRoute_ >= 0 && selPoint_ >= static_cast<int>(routePoints(m.routes[selRoute_]).size()))
     select(selRoute_, -1);
+  updateVisibility();
   emit changed();
 }
 
 void MapModel::setResult(const ComputeResultPtr& r) {
   result_ = r;
   updateInstant();
+  updateVisibility();
   emit changed();
 }
 
@@ -61,6 +66,7 @@ void MapModel::select(int route, int point) {
   if (route == selRoute_ && point == selPoint_) return;
   selRoute_ = route;
   selPoint_ = route < 0 ? -1 : point;
+  updateVisibility();
   emit selectionChanged(selRoute_, selPoint_);
   emit changed();
 }
@@ -81,6 +87,31 @@ void MapModel::updateInstant() {
     const RouteOutcome& o = result_->routes[active_];
     footprint_ = footprintAt(*o.plan, o.plan->sample(*o.guidance, t_s_), o.guidance->height_m);
   }
+}
+
+void MapModel::updateVisibility() {
+  visibility_ = {};
+  if (!result_ || !result_->environment || selRoute_ < 0 || selRoute_ >= static_cast<int>(mission_.routes.size()))
+    return;
+  const RouteSpec& spec = mission_.routes[selRoute_];
+  const std::vector<LatLonDeg> pts = pointsOf(selRoute_);
+  if (pts.empty() || spec.kind == RouteKind::Track) return;
+  const GuidanceEnvironment& env = *result_->environment;
+  const double limit = mission_.spacecraft.max_off_nadir_deg;
+  visibility_.route = selRoute_;
+  visibility_.windows =
+      visibilityWindows(env, pts, spec.height_m, limit, result_->span_t0_s, result_->span_t1_s, kGroundTrackStep_s);
+  // The route's span as requested, inside what the environment covers.
+  const double t0 = std::clamp(spec.start_s, result_->span_t0_s, result_->span_t1_s);
+  const double t1 = std::clamp(spec.start_s + spec.duration_s.value_or(60.0), t0, result_->span_t1_s);
+  for (const LatLonDeg& p : pts) visibility_.point_off_nadir_deg.push_back(minOffNadirDeg(env, p, spec.height_m, t0, t1));
+}
+
+double MapModel::snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const {
+  if (!result_ || !result_->environment || points.empty()) return t_s;
+  const auto w = visibilityWindows(*result_->environment, points, height_m, mission_.spacecraft.max_off_nadir_deg,
+                                   result_->span_t0_s, result_->span_t1_s, kGroundTrackStep_s);
+  return snapIntoWindows(w, t_s).value_or(t_s);
 }
 
 }  // namespace vizir::ui

@@ -11,6 +11,7 @@
 
 #include "core/mission/mission.hpp"
 #include "ui/map/map_view.hpp"
+#include "ui/map/route_visibility.hpp"
 #include "ui/worker/guidance_worker.hpp"
 
 namespace vizir::ui {
@@ -45,6 +46,19 @@ class MapModel : public QObject {
   void clearPreview();
   std::vector<LatLonDeg> pointsOf(int route) const;
 
+  /// The selected route's visibility (route_visibility.hpp) over the computed span, for the
+  /// current points (the preview while dragging): windows on the ground track, and each point's
+  /// smallest off-nadir angle during the route's span. route -1: nothing selected with points,
+  /// or no computed orbit yet.
+  struct Visibility {
+    int route = -1;
+    std::vector<TimeWindow> windows;
+    std::vector<double> point_off_nadir_deg;
+  };
+  const Visibility& visibility() const { return visibility_; }
+  /// t snapped into the nearest window in which `points` are seen (t itself when none).
+  double snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const;
+
  public slots:
   void setMission(const vizir::Mission& m);
   void setResult(const vizir::ui::ComputeResultPtr& r);
@@ -57,6 +71,7 @@ class MapModel : public QObject {
 
  private:
   void updateInstant();
+  void updateVisibility();
 
   QImage day_;
   QString dayProblem_;
@@ -69,6 +84,7 @@ class MapModel : public QObject {
   int selRoute_ = -1, selPoint_ = -1;
   int previewRoute_ = -1;
   std::vector<LatLonDeg> preview_;
+  Visibility visibility_;
 };
 
 }  // namespace vizir::ui

@@ -21,6 +21,7 @@ const QColor kSelected(80, 255, 120);
 const QColor kTrace(40, 230, 255);
 const QColor kSwath(40, 230, 255, 70);
 const QColor kFootprint(255, 60, 220);
+const QColor kWindow(60, 220, 90, 150);
 
 /// A polyline in screen pixels with longitudes unwrapped (no jump of more than 180 degrees),
 /// plus its longitude range for wrapOffsets.
@@ -206,6 +207,43 @@ void drawTraces(QPainter& p, const MapView& v, const MapModel& m) {
   }
 }
 
+// The selected route's visibility windows: the ground track while it sees the route, thick
+// and green, with its start and end times.
+void drawVisibility(QPainter& p, const MapView& v, const MapModel& m) {
+  const ComputeResult& r = *m.result();
+  const auto& track = r.ground_track;
+  if (track.size() < 2) return;
+  auto at = [&](double t) {  // linear between the track's points
+    const auto it = std::lower_bound(track.begin(), track.end(), t,
+                                     [](const GeoTimePoint& g, double x) { return g.t_s < x; });
+    const size_t i = std::clamp<size_t>(static_cast<size_t>(it - track.begin()), 1, track.size() - 1);
+    const GeoTimePoint& a = track[i - 1];
+    const GeoTimePoint& b = track[i];
+    const double w = std::clamp((t - a.t_s) / std::max(1e-9, b.t_s - a.t_s), 0.0, 1.0);
+    double dl = b.lon_deg - a.lon_deg;
+    dl -= 360.0 * std::round(dl / 360.0);
+    return GeoTimePoint{t, a.lat_deg + w * (b.lat_deg - a.lat_deg), a.lon_deg + w * dl};
+  };
+  QFont f = p.font();
+  f.setPointSizeF(7.5);
+  p.setFont(f);
+  for (const TimeWindow& w : m.visibility().windows) {
+    std::vector<GeoTimePoint> seg{at(w.t0_s)};
+    for (const GeoTimePoint& g : track)
+      if (g.t_s > w.t0_s && g.t_s < w.t1_s) seg.push_back(g);
+    seg.push_back(at(w.t1_s));
+    const Unwrapped u = unwrapGeo(v, seg);
+    forEachCopy(p, v, u.lon_min, u.lon_max, [&] {
+      p.setPen(QPen(kWindow, 6, Qt::SolidLine, Qt::FlatCap));
+      p.setBrush(Qt::NoBrush);
+      p.drawPolyline(u.poly);
+      p.setPen(kWindow.lighter(130));
+      p.drawText(u.poly.first() + QPointF(-40, -4), QString::number(w.t0_s, 'f', 0) + " s");
+      p.drawText(u.poly.last() + QPointF(6, 10), QString::number(w.t1_s, 'f', 0) + " s");
+    });
+  }
+}
+
 void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
   const ComputeResult* r = m.result().get();
   const int n = static_cast<int>(m.mission().routes.size());
@@ -221,6 +259,19 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
     const QColor c = bad ? kRouteBad : (sel ? kSelected : kRoute);
     Unwrapped u = unwrapGeo(v, pts);
     if (spec.kind == RouteKind::Area && pts.size() > 2) u.poly << u.poly.first();
+    // While the route is edited (selected): each point coloured by its off-nadir angle during
+    // the route's span, each segment by the worse of its ends.
+    const auto& vis = m.visibility();
+    const bool graded = sel && vis.route == k && vis.point_off_nadir_deg.size() == pts.size();
+    const double limit = m.mission().spacecraft.max_off_nadir_deg;
+    auto pointColour = [&](int i) {
+      const int j = i % static_cast<int>(pts.size());
+      return graded ? offNadirColour(vis.point_off_nadir_deg[j], limit) : c;
+    };
+    auto worse = [&](int i, int j) {
+      const int a = i % static_cast<int>(pts.size()), b = j % static_cast<int>(pts.size());
+      return pointColour(vis.point_off_nadir_deg[a] >= vis.point_off_nadir_deg[b] ? a : b);
+    };
     forEachCopy(p, v, u.lon_min, u.lon_max, [&] {
       p.setPen(QPen(c, sel ? 2.5 : 2));
       p.setBrush(Qt::NoBrush);
@@ -228,13 +279,18 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
         const QPointF q = u.poly.first();
         p.drawLine(q - QPointF(7, 7), q + QPointF(7, 7));
         p.drawLine(q - QPointF(7, -7), q + QPointF(7, -7));
+      } else if (graded) {
+        for (int i = 1; i < u.poly.size(); ++i) {
+          p.setPen(QPen(worse(i - 1, i), 3));
+          p.drawLine(u.poly[i - 1], u.poly[i]);
+        }
       } else {
         p.drawPolyline(u.poly);
       }
       for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
         const bool selPt = sel && i == m.selectedPoint();
         p.setPen(QPen(Qt::black, 1));
-        p.setBrush(selPt ? Qt::white : c);
+        p.setBrush(selPt ? Qt::white : pointColour(i));
         p.drawEllipse(u.poly[i], selPt ? 5.5 : 4.0, selPt ? 5.5 : 4.0);
       }
       const QString label = spec.name.empty() ? QStringLiteral("route %1").arg(k)
@@ -261,6 +317,12 @@ void drawCaption(QPainter& p, const MapView& v, const MapModel& m) {
 
 }  // namespace
 
+QColor offNadirColour(double off_nadir_deg, double limit_deg) {
+  if (off_nadir_deg > limit_deg) return kRouteBad;
+  if (off_nadir_deg > kOffNadirAmberFraction * limit_deg) return QColor(240, 170, 30);
+  return QColor(60, 200, 80);
+}
+
 void paintMap(QPainter& p, const MapView& v, const MapModel& m, const MapPaintOptions& o) {
   p.save();
   p.setClipRect(QRectF(QPointF(0, 0), v.size()));
@@ -273,6 +335,7 @@ void paintMap(QPainter& p, const MapView& v, const MapModel& m, const MapPaintOp
     if (o.groundTrack) drawGroundTrack(p, v, *m.result(), m.time_s());
     if (o.swath) drawSwathAndFootprint(p, v, m);
     drawTraces(p, v, m);
+    if (o.groundTrack) drawVisibility(p, v, m);
   }
   drawRoutes(p, v, m);
   drawCaption(p, v, m);

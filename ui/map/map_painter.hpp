@@ -1,8 +1,12 @@
 // Draws a MapModel through a MapView on any QPainter (widget, QImage, PDF, the CLI's picture):
 // day image (or ocean colour), night side and sub-solar point, graticule, ground track with time
 // ticks, routes (red when the plan found them out of reach), boresight traces (red beyond the
-// field of regard), the swath swept so far and each array's footprint now.
+// field of regard), the swath swept so far and each array's footprint now; for the selected
+// route, the ground track's visibility windows (thick green, with their times) and its points
+// and segments coloured by off-nadir angle (offNadirColour).
 #pragma once
+
+#include <QColor>
 
 class QPainter;
 
@@ -17,6 +21,11 @@ struct MapPaintOptions {
   bool groundTrack = true;
   bool swath = true;
 };
+
+/// Share of the field of regard beyond which a route turns amber.
+constexpr double kOffNadirAmberFraction = 0.8;
+/// Green up to 0.8 of the limit, amber up to the limit, red beyond.
+QColor offNadirColour(double off_nadir_deg, double limit_deg);
 
 void paintMap(QPainter& p, const MapView& view, const MapModel& model,
               const MapPaintOptions& options = {});

@@ -73,7 +73,10 @@ void MapRouteEditor::addPoint(const LatLonDeg& p) {
   RouteSpec r;
   r.kind = kind;
   r.law = defaultLaw(kind);
-  r.start_s = std::max(0.0, std::round(newStart_s_));
+  // At the current time, snapped into the nearest window when the first point is seen
+  // (route_visibility.hpp); a track route has no point to see.
+  const double start = kind == RouteKind::Track ? newStart_s_ : model_->snapStart({p}, r.height_m, newStart_s_);
+  r.start_s = std::max(0.0, std::round(start));
   if (kind == RouteKind::Track) r.duration_s = kNewTrackDuration_s;
   setRoutePoints(r, {p});
   auto* cmd = new AddRouteCommand(doc_, r);

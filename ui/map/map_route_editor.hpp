@@ -1,5 +1,6 @@
 // Route editing on the map, as undoable commands on the document: in draw mode a click starts a
-// route of the chosen kind at the current time (track routes need no point) and further clicks
+// route of the chosen kind at the current time, snapped into the nearest window in which the
+// satellite sees the first point (MapModel::snapStart; track routes need no point) and further clicks
 // add points to it until Enter, Escape or a double click; in select mode a click selects a point,
 // a drag moves it (one command on release), Delete removes the selected point (or a track or
 // stereo route, which have no removable point), and a context menu offers the same.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/plots/sim_plot_data.hpp"
+
 namespace vizir::ui {
 namespace {
 constexpr double kDeg = 180.0 / M_PI;
@@ -56,6 +58,7 @@ PlotData samplePlotData(const ComputeResult& result, int route, double step_s) {
     for (auto& g : d.groups)
       for (auto& ser : g.series) ser.values.push_back(v[k++]);
   }
+  if (o.simulation) appendSimulationGroups(d, result.mission, *o.simulation);
   return d;
 }
 

@@ -13,8 +13,10 @@
 namespace vizir::ui {
 
 struct PlotSeries {
-  QString name;  ///< "w_cam_eci_x_deg_s": frame and unit in the name, as in guidance.csv
+  QString name;  ///< "w_cam_eci_x_deg_s": frame and unit in the name, as in guidance.csv / sim.csv
   std::vector<double> values;
+  bool bound = false;     ///< an analytic bound or a limit: constant, drawn as a horizontal line
+  bool mirrored = false;  ///< a bound on |value|: drawn at +value and -value
 };
 
 struct PlotGroup {
@@ -26,7 +28,10 @@ struct PlotGroup {
 struct PlotData {
   int route = -1;
   std::vector<double> t_s;
-  std::vector<PlotGroup> groups;  ///< attitude, rates, accelerations, IMV residuals
+  /// Attitude, rates, accelerations, IMV residuals; then, when the closed loop was simulated
+  /// (sim_plot_data.hpp), torques, wheel momentum, pointing error, IMV errors, attitude and rate
+  /// errors with their bounds.
+  std::vector<PlotGroup> groups;
 
   /// t_s then every series of every group, one row a sample, %.17g.
   QString toCsv() const;

@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPushButton>
 #include <QTabWidget>
@@ -15,6 +16,28 @@
 #include "core/io/atomic_file.hpp"
 
 namespace vizir::ui {
+namespace {
+
+// A bound as a dashed horizontal line over [t0, t1] (and its mirror at -value), in the range.
+void addBoundLines(QChart* chart, const PlotSeries& s, double t0, double t1, double& lo, double& hi) {
+  const double v = s.values.empty() ? NAN : s.values.front();
+  if (!std::isfinite(v)) return;
+  const QPen pen(QColor(200, 30, 30), 1.5, Qt::DashLine);
+  for (double sign : {1.0, -1.0}) {
+    if (sign < 0 && !s.mirrored) break;
+    auto* line = new QLineSeries(chart);
+    line->setName(sign > 0 ? s.name : QString());
+    line->setPen(pen);
+    line->setProperty("bound", sign * v);
+    line->replace(QList<QPointF>{{t0, sign * v}, {t1, sign * v}});
+    chart->addSeries(line);
+    if (sign < 0) chart->legend()->markers(line).value(0)->setVisible(false);
+    lo = std::min(lo, sign * v);
+    hi = std::max(hi, sign * v);
+  }
+}
+
+}  // namespace
 
 PlotsPanel::PlotsPanel(QWidget* parent)
     : QWidget(parent), tabs_(new QTabWidget(this)), title_(new QLabel(this)) {
@@ -86,24 +109,30 @@ void PlotsPanel::rebuild() {
     return;
   }
   const RouteSpec& spec = result_->mission.routes[data_.route];
-  title_->setText(tr("Route %1 %2, %3 .. %4 s")
+  const std::string& simError = result_->routes[data_.route].sim_error;
+  title_->setText(tr("Route %1 %2, %3 .. %4 s%5")
                       .arg(data_.route)
                       .arg(QString::fromStdString(spec.name))
                       .arg(data_.t_s.front(), 0, 'f', 1)
-                      .arg(data_.t_s.back(), 0, 'f', 1));
+                      .arg(data_.t_s.back(), 0, 'f', 1)
+                      .arg(simError.empty() ? QString() : QStringLiteral("; ") + QString::fromStdString(simError)));
+  title_->setToolTip(title_->text());
   for (const PlotGroup& g : data_.groups) {
     auto* chart = new QChart;
     double lo = 1e300, hi = -1e300;
     for (const PlotSeries& s : g.series) {
+      if (s.bound) {
+        addBoundLines(chart, s, data_.t_s.front(), data_.t_s.back(), lo, hi);
+        continue;
+      }
       auto* line = new QLineSeries(chart);
       line->setName(s.name);
       QList<QPointF> pts;
       for (size_t i = 0; i < data_.t_s.size(); ++i) {
+        if (!std::isfinite(s.values[i])) continue;  // boresight off the Earth: no point
         pts << QPointF(data_.t_s[i], s.values[i]);
-        if (std::isfinite(s.values[i])) {
-          lo = std::min(lo, s.values[i]);
-          hi = std::max(hi, s.values[i]);
-        }
+        lo = std::min(lo, s.values[i]);
+        hi = std::max(hi, s.values[i]);
       }
       line->replace(pts);
       chart->addSeries(line);

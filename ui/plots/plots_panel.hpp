@@ -1,5 +1,7 @@
 // Plots of one route (the selected one, else the one active now): attitude angles, rates,
-// accelerations and IMV residuals, one Qt Charts tab each, with a marker at the current time;
+// accelerations and IMV residuals of the guidance, then the closed loop's torques, wheel
+// momentum, pointing, IMV, attitude and rate errors with the analytic bounds as dashed red
+// horizontal lines (sim_plot_data.hpp), one Qt Charts tab each, with a marker at the current time;
 // drag a rectangle to zoom, right click to zoom out, "Reset zoom" to unzoom; export the shown tab as PNG
 // and all series as CSV.
 #pragma once

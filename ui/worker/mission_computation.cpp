@@ -1,6 +1,7 @@
 #include "ui/worker/mission_computation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/mission/mission_json.hpp"
 #include "core/util/errors.hpp"
@@ -11,6 +12,14 @@ namespace {
 constexpr double kMargin_s = 300.0;           // ground track shown before/after the routes
 constexpr double kEmptySpan_s = 6000.0;       // about one orbit when there is no route
 constexpr double kDefaultTrackDuration_s = 60.0;  // as core/guidance/guidance_plan.cpp
+
+// Rows every kSimOutputStep_s rounded to a multiple of the control period (the closed loop's rule).
+SimulationOptions simulationOptions(const Mission& mission) {
+  const double period = mission.controller.period_s;
+  SimulationOptions o;
+  o.output_step_s = period * std::max(1.0, std::round(kSimOutputStep_s / period));
+  return o;
+}
 
 }  // namespace
 
@@ -36,14 +45,18 @@ std::shared_ptr<const ComputeResult> computeMission(const Mission& mission,
     RouteOutcome& o = out->routes[k];
     o.t0_s = spec.start_s;
     o.t1_s = spec.start_s + spec.duration_s.value_or(kDefaultTrackDuration_s);
-    Progress part = progress;
-    part.report = [&progress, k, n](double f, const std::string& stage) {
-      if (progress.report) progress.report((k + 0.9 * f) / (n + 1.0), stage);
+    // Route k's share of the progress: guidance in the first half, simulation in the second.
+    auto share = [&progress, k, n](double from) {
+      Progress part = progress;
+      part.report = [&progress, k, n, from](double f, const std::string& stage) {
+        if (progress.report) progress.report((k + from + 0.45 * f) / (n + 1.0), stage);
+      };
+      return part;
     };
     try {
       GuidanceOptions opt;
       opt.only_route = k;
-      o.plan = GuidancePlan::compute(mission, opt, part);
+      o.plan = GuidancePlan::compute(mission, opt, share(0.0));
       o.guidance = &o.plan->routes().front();
       o.t0_s = o.guidance->t0_s;
       o.t1_s = o.guidance->t1_s;
@@ -53,6 +66,16 @@ std::shared_ptr<const ComputeResult> computeMission(const Mission& mission,
     } catch (const std::exception& e) {
       o.error = e.what();
       out->errors.push_back(o.error);
+      continue;
+    }
+    try {
+      o.simulation = std::make_shared<const RouteSimulation>(
+          simulateRoute(mission, *o.plan, *o.guidance, simulationOptions(mission), share(0.45)));
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      o.sim_error = "simulation: " + std::string(e.what());
+      out->errors.push_back(o.sim_error);
     }
   }
 

@@ -11,6 +11,7 @@
 #include "core/mission/mission_json.hpp"
 #include "tests/ui/ui_test_support.hpp"
 #include "ui/document/mission_document.hpp"
+#include "ui/document/route_points.hpp"
 #include "ui/main_window/main_window.hpp"
 #include "ui/map/map_model.hpp"
 #include "ui/map/map_painter.hpp"
@@ -99,22 +100,25 @@ class RouteVisibilityTest : public QObject {
     QVERIFY(!routeSeenAt(env, {p}, 0.0, limit, 300.0));
     w.drawAction(static_cast<int>(RouteKind::Orthodromic))->trigger();
     QTest::mouseClick(map, Qt::LeftButton, {}, map->view().toScreen(p.lat_deg, p.lon_deg).toPoint());
-    QTest::mouseClick(map, Qt::LeftButton, {}, map->view().toScreen(p.lat_deg + 3.0, p.lon_deg - 1.0).toPoint());
+    QTest::mouseClick(map, Qt::LeftButton, {}, map->view().toScreen(p.lat_deg + 8.0, p.lon_deg - 4.0).toPoint());
     QTest::keyClick(map, Qt::Key_Return);
     const Mission& m = w.document()->mission();
     QCOMPARE(m.routes.size(), size_t(4));
-    const RouteSpec& added = m.routes[3];
-    QCOMPARE(added.points_deg.size(), size_t(2));
-    const auto windows = visibilityWindows(env, {added.points_deg[0]}, 0.0, limit, w.computation()->result()->span_t0_s,
+    const int k = w.mapModel()->selectedRoute();  // the new route, placed in time order
+    QVERIFY(k >= 0);
+    const RouteSpec& added = m.routes[k];
+    const std::vector<LatLonDeg> pts = routePoints(added);
+    QCOMPARE(pts.size(), size_t(2));
+    const auto windows = visibilityWindows(env, {pts[0]}, 0.0, limit, w.computation()->result()->span_t0_s,
                                            w.computation()->result()->span_t1_s);
     QVERIFY(!windows.empty());
     qInfo("new route at 300 s snapped to %.0f s (window %.2f..%.2f s)", added.start_s, windows[0].t0_s,
           windows[0].t1_s);
     QCOMPARE(added.start_s, std::round(windows[0].t0_s));
-    QVERIFY(routeSeenAt(env, {added.points_deg[0]}, 0.0, limit, added.start_s + 1.0));
+    QVERIFY(routeSeenAt(env, {pts[0]}, 0.0, limit, added.start_s + 1.0));
     // The model shows the selected route's window and grades its point.
     const MapModel::Visibility& vis = w.mapModel()->visibility();
-    QCOMPARE(vis.route, 3);
+    QCOMPARE(vis.route, k);
     QVERIFY(!vis.windows.empty());
     QCOMPARE(vis.point_off_nadir_deg.size(), size_t(2));
     QApplication::processEvents();
@@ -122,8 +126,8 @@ class RouteVisibilityTest : public QObject {
     if (qEnvironmentVariableIsSet("VIZIR_SAVE_VIEWS")) img.save(QStringLiteral("map_visibility.png"));
     // The segment's colour is its worse end's grade.
     const QColor grade = offNadirColour(std::max(vis.point_off_nadir_deg[0], vis.point_off_nadir_deg[1]), limit);
-    const QPointF a = map->view().toScreen(added.points_deg[0].lat_deg, added.points_deg[0].lon_deg);
-    const QPointF b = map->view().toScreen(added.points_deg[1].lat_deg, added.points_deg[1].lon_deg);
+    const QPointF a = map->view().toScreen(pts[0].lat_deg, pts[0].lon_deg);
+    const QPointF b = map->view().toScreen(pts[1].lat_deg, pts[1].lon_deg);
     const QPoint mid = ((a + b) / 2).toPoint();
     bool graded = false;
     for (int dx = -2; dx <= 2; ++dx)

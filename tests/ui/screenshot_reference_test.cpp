@@ -80,7 +80,7 @@ class ScreenshotReferenceTest : public QObject {
     model.setTime(730.0);
     MapView view;
     view.setSize(QSizeF(800, 500));
-    view.setCentre(45.0, 152.0);
+    view.setCentre(45.0, 8.0);  // the demo routes over Europe
     view.zoomAt(QPointF(400, 250), 0.012 / view.degPerPx());  // 0.012 deg per pixel
     QImage img(800, 500, QImage::Format_RGB32);
     QPainter p(&img);

@@ -75,7 +75,7 @@ class GuidanceWorkerTest : public QObject {
     QVERIFY(r->span_t0_s <= 535.0 && r->span_t1_s >= 980.0);
     // The orthodromic route's trace runs from its first point to its second (1 km).
     const auto& tr = r->routes[1].ground.trace;
-    QVERIFY(std::abs(tr.front().lat_deg - 43.5) < 0.01 && std::abs(tr.front().lon_deg - 152.0) < 0.01);
+    QVERIFY(std::abs(tr.front().lat_deg - 43.5) < 0.01 && std::abs(tr.front().lon_deg - 8.4) < 0.01);
     QCOMPARE(busy.size(), 2);
   }
 

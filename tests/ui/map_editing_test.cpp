@@ -172,8 +172,8 @@ class MapEditingTest : public QObject {
     w->setMissionTime(700.0);  // new routes start at the current time
     w->drawAction(static_cast<int>(RouteKind::Orthodromic))->trigger();
     QSignalSpy results(w->computation(), &ComputeController::resultChanged);
-    QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 43.5, 152.0));
-    QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 47.4, 150.9));
+    QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 43.5, 8.4));
+    QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 47.4, 7.3));
     QTest::keyClick(map, Qt::Key_Escape);
     // Inserted in start order, between the tracks at 535 s and 900 s.
     const RouteSpec& r = w->document()->mission().routes.at(1);

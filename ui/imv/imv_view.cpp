@@ -52,7 +52,7 @@ void ImvView::paintEvent(QPaintEvent*) {
     xmax = std::max(xmax, a.x_mm);
   }
   const double band_px = 12.0;
-  const QRectF area = QRectF(rect()).adjusted(50, 40, -80, -34);
+  const QRectF area = QRectF(rect()).adjusted(50, 72, -80, -34);  // room for the arrows above
   const double sz = area.width() / std::max(1.0, zmax - zmin);
   const double xspan = std::max(1.0, xmax - xmin);
   auto toY = [&](double x_mm) {
@@ -89,7 +89,7 @@ void ImvView::paintEvent(QPaintEvent*) {
       p, imvArrowSamples(field_),
       [&](double x_mm, double z_mm) { return QPointF(area.left() + (z_mm - zmin) * sz, toY(x_mm)); }, kArrow_px);
   if (arrowScale > 0.0)
-    p.drawText(QPointF(width() - 250, 32), tr("arrows: residual IMV, %1 px = 1 mm/s").arg(arrowScale, 0, 'g', 3));
+    p.drawText(QPointF(4, 34), tr("arrows: residual IMV, %1 px = 1 mm/s").arg(arrowScale, 0, 'g', 3));
   // Legend.
   const double ly = height() - 18;
   double lx = 50;

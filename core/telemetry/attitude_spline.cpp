@@ -16,7 +16,7 @@ Eigen::Vector3d rateBetween(const Eigen::Quaterniond& q0, const Eigen::Quaternio
 }
 
 AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
-                               const std::vector<AttitudeState>& samples, bool rates_known) {
+                               const std::vector<AttitudeKinematicState>& samples, bool rates_known) {
   const size_t n = t_s.size();
   if (n < 2 || samples.size() != n) throw InputError("attitude spline: need at least two samples");
   std::vector<double> kt{t_s[0]};
@@ -47,12 +47,12 @@ AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
   }
 }
 
-AttitudeState AttitudeSpline::at(double t_s) const {
+AttitudeKinematicState AttitudeSpline::at(double t_s) const {
   auto it = std::lower_bound(pieces_.begin(), pieces_.end(), t_s,
                              [](const CubicSpline3& p, double t) { return p.t1_s() < t; });
   if (it == pieces_.end()) --it;
   const Hermite3d h = it->at(t_s);
-  return AttitudeState{mrp_body::quatFromMrp(h.p), mrp_body::angularVelocityFromMrpRate(h.p, h.dp)};
+  return AttitudeKinematicState{mrp_body::quatFromMrp(h.p), mrp_body::angularVelocityFromMrpRate(h.p, h.dp)};
 }
 
 }  // namespace vizir

@@ -15,7 +15,7 @@
 
 namespace vizir {
 
-struct AttitudeState {
+struct AttitudeKinematicState {
   Eigen::Quaterniond q_body_from_eci = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_body_eci_rad_s = Eigen::Vector3d::Zero();
 };
@@ -26,9 +26,9 @@ class AttitudeSpline {
   /// Times strictly increasing (at least two). With `rates_known`, w at the samples clamps the
   /// ends and the shadow-set switches; without, the slopes there come from the MRP samples
   /// (quartic through 5 knots, core/math/cubic_spline.hpp endSlope).
-  AttitudeSpline(const std::vector<double>& t_s, const std::vector<AttitudeState>& samples,
+  AttitudeSpline(const std::vector<double>& t_s, const std::vector<AttitudeKinematicState>& samples,
                  bool rates_known = true);
-  AttitudeState at(double t_s) const;  ///< clamped to the span
+  AttitudeKinematicState at(double t_s) const;  ///< clamped to the span
   double t0_s() const { return pieces_.front().t0_s(); }
   double t1_s() const { return pieces_.back().t1_s(); }
   bool empty() const { return pieces_.empty(); }

@@ -37,7 +37,7 @@ struct ReplaySample {
   bool has_position = false, has_attitude = false;  ///< false: the block is absent or in a gap
   bool gap = false;  ///< t lies in a gap of a block that the telemetry has
   StateEci eci;
-  AttitudeState attitude;
+  AttitudeKinematicState attitude;
   /// has_position and r x v != 0: the orbital frame (X_o forward, Y_o radial, Z_o = -normal).
   bool has_orbital_frame = false;
   Eigen::Quaterniond q_orbital_from_eci = Eigen::Quaterniond::Identity();

@@ -137,11 +137,11 @@ SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t
         return y;
       },
       sigma, so);
-  const std::vector<AttitudeState> raw = out.x;
+  const std::vector<AttitudeKinematicState> raw = out.x;
   auto state = [&](const SlidingSegment& seg, size_t i) {
     if (!seg.smoothed) return raw[i];
     const Eigen::Vector3d s = seg.fit.value(t[i]), sd = seg.fit.derivative(t[i]);
-    AttitudeState a;
+    AttitudeKinematicState a;
     a.q_body_from_eci = mrp_body::quatFromMrp(s) * ref(seg);
     a.w_body_eci_rad_s = mrp_body::angularVelocityFromMrpRate(s, sd);
     return a;
@@ -149,8 +149,8 @@ SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t
   blendSegments(
       fit, n, [&](const SlidingSegment& seg, size_t i) { out.x[i] = state(seg, i); },
       [&](const SlidingSegment& a, const SlidingSegment& c, size_t i, double w) {
-        const AttitudeState sa = state(a, i);
-        AttitudeState sc = state(c, i);
+        const AttitudeKinematicState sa = state(a, i);
+        AttitudeKinematicState sc = state(c, i);
         if (sa.q_body_from_eci.coeffs().dot(sc.q_body_from_eci.coeffs()) < 0.0)
           sc.q_body_from_eci.coeffs() = -sc.q_body_from_eci.coeffs();
         out.x[i].q_body_from_eci = sa.q_body_from_eci.slerp(w, sc.q_body_from_eci);

@@ -34,7 +34,7 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
                                   const SmoothingOptions& o, std::vector<ReplayEvent>& events);
 
 struct SmoothedAttitudes {
-  std::vector<AttitudeState> x;
+  std::vector<AttitudeKinematicState> x;
   bool smoothed = false;
 };
 SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t e,

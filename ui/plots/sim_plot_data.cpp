@@ -55,9 +55,9 @@ void appendSimulationGroups(PlotData& d, const Mission& mission, const RouteSimu
   imv.series.push_back(bound("estimate_imv_long_error_mm_s", a.imv_error_estimate.longitudinal_m_s * 1e3, true));
   imv.series.push_back(bound("estimate_imv_trans_error_mm_s", a.imv_error_estimate.transverse_m_s * 1e3, true));
   PlotGroup attitude{QStringLiteral("Attitude error"), QStringLiteral("arcsec"), series({"attitude_error_arcsec"})};
-  attitude.series.push_back(bound("bound_attitude_error_arcsec", a.bounds.attitude_norm_rad() * kArcsec, false));
+  attitude.series.push_back(bound("bound_attitude_error_arcsec", a.bounds.attitudeNorm_rad() * kArcsec, false));
   PlotGroup rate{QStringLiteral("Rate error"), QStringLiteral("deg/s"), series({"rate_error_deg_s"})};
-  rate.series.push_back(bound("bound_rate_error_deg_s", a.bounds.rate_norm_rad_s() * kDeg, false));
+  rate.series.push_back(bound("bound_rate_error_deg_s", a.bounds.rateNorm_rad_s() * kDeg, false));
 
   for (double t : d.t_s) {
     const SimRow& r = sim.rows[nearestSimRow(sim, t)];

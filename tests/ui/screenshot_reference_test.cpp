@@ -5,6 +5,8 @@
 #include <QPainter>
 #include <QPlainTextEdit>
 #include <QTemporaryDir>
+#include <QLabel>
+#include <QStatusBar>
 #include <QtTest>
 
 #include "tests/ui/image_compare.hpp"
@@ -51,6 +53,9 @@ class ScreenshotReferenceTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.messages()->clear();  // they carry clock times
+    // The status bar shows the file's full path, which depends on where the tree is checked out.
+    for (QLabel* label : w.statusBar()->findChildren<QLabel*>())
+      if (label->text().endsWith(QStringLiteral("demo.json"))) label->setText(QStringLiteral("demo.json"));
     QApplication::processEvents();
     const QImage shot = w.grab().toImage();
     const QString problem = test::checkAgainstReference(shot, kRefDir + "main_window_demo.png",

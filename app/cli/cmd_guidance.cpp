@@ -45,7 +45,7 @@ int runGuidance(const std::vector<std::string>& argv) {
   const double step = args.number("step", 0.1, 1e-4, 3600.0);
   const std::string out_path = args.value("out").value_or("guidance.csv");
   GuidanceOptions options;
-  if (args.has("route")) options.only_route = args.integer("route", 0, 0, 1 << 20);
+  options.only_route = args.optionalInteger("route", 0, 1 << 20);
   const std::string format = args.value("format").value_or("csv");
   if (format != "csv" && format != "aem" && format != "oem")
     throw InputError("--format: expected csv, aem or oem, got '" + format + "'");

@@ -21,7 +21,7 @@ int runRepresent(const std::vector<std::string>& argv) {
   const double interval = args.number("interval-s", 10.0, 1e-2, 86400.0);
   const std::string out_path = args.value("out").value_or("fit.json");
   GuidanceOptions options;
-  if (args.has("route")) options.only_route = args.integer("route", 0, 0, 1 << 20);
+  options.only_route = args.optionalInteger("route", 0, 1 << 20);
   const auto plan = GuidancePlan::compute(mission, options, terminalProgress("represent"));
   const auto routes = representGuidance(*plan, interval);
   writeFileAtomic(out_path, representationJson(routes, interval));

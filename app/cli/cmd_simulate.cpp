@@ -49,7 +49,7 @@ int runSimulate(const std::vector<std::string>& argv) {
     throw InputError("usage: vizir-cli simulate SCENARIO --out sim.csv (see --help)");
   const Mission mission = loadMission(args.positional()[0]);
   GuidanceOptions goptions;
-  if (args.has("route")) goptions.only_route = args.integer("route", 0, 0, 1 << 20);
+  goptions.only_route = args.optionalInteger("route", 0, 1 << 20);
   const std::string format = args.value("format").value_or("csv");
   if (format != "csv" && format != "aem" && format != "oem")
     throw InputError("--format: expected csv, aem or oem, got '" + format + "'");

@@ -26,6 +26,11 @@ class Args {
   /// Number option: InputError naming the option if it is not a finite number or out of range.
   double number(const std::string& key, double fallback, double min_value, double max_value) const;
   int integer(const std::string& key, int fallback, int min_value, int max_value) const;
+  /// The same, nullopt when the option is absent (e.g. --route N).
+  std::optional<int> optionalInteger(const std::string& key, int min_value, int max_value) const {
+    if (!has(key)) return std::nullopt;
+    return integer(key, min_value, min_value, max_value);
+  }
 
  private:
   std::vector<std::string> positional_;

@@ -61,7 +61,7 @@ int runRender(const std::vector<std::string>& argv) {
     throw InputError("--video " + *video + ": ffmpeg is not installed (apt-get install ffmpeg); "
                      "render the PNG frames without --video and encode them elsewhere");
   GuidanceOptions options;
-  if (args.has("route")) options.only_route = args.integer("route", 0, 0, 1 << 20);
+  options.only_route = args.optionalInteger("route", 0, 1 << 20);
   const Progress progress = terminalProgress("render");
   const auto plan = GuidancePlan::compute(mission, options, progress);
   double first = 1e300, last = -1e300;

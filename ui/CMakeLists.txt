@@ -7,4 +7,5 @@ add_subdirectory(platform/osmesa)
 add_subdirectory(render)
 add_library(vizir_ui STATIC ${VIZIR_UI_SOURCES})
 target_include_directories(vizir_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vizir_ui PUBLIC vizir_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Charts)
+target_link_libraries(vizir_ui PUBLIC vizir_core vizir_render Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Charts
+                      Qt6::Concurrent)

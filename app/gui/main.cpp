@@ -1,21 +1,34 @@
-// vizir [MISSION.json] [--screenshot FILE.png] [--at-time T_S] [--size WxH]
+// vizir [MISSION.json] [--screenshot FILE.png] [--at-time T_S] [--size WxH] [--show-3d]
+//       [--screenshot-3d FILE.png] [--bench-3d SECONDS]
 // Interactive: opens the main window (and the mission, reporting its errors in a dialog).
 // --screenshot: batch; opens the mission (bad input: message on stderr, exit 2, no window),
 // computes its guidance synchronously, sets the time (--at-time), lays the window out at
 // --size, saves a PNG of the whole window (map in the centre) atomically and exits 0.
+// --show-3d raises the 3D view's dock first; --screenshot-3d saves the 3D view's own frame.
+// --bench-3d: plays the mission in the 3D view (at --size, default 1280x720) for SECONDS of
+// wall time and prints the frames per second (bench_3d.cpp).
+// Batch runs without a display use the project's osmesa platform (OpenGL for the 3D view).
 #include <QApplication>
+#include <QDockWidget>
+#include <QElapsedTimer>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QSize>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <optional>
 
 #include "ui/dialogs/user_prompts.hpp"
+#include "app/gui/bench_3d.hpp"
 #include "ui/main_window/main_window.hpp"
+#include "ui/render/headless_platform.hpp"
+#include "ui/render/scene_renderer.hpp"
+#include "ui/view3d/scene_view.hpp"
+#include "ui/view3d/view3d_feature.hpp"
 #include "ui/util/widget_snapshot.hpp"
 
 #ifndef VIZIR_VERSION
@@ -58,9 +71,38 @@ std::optional<QSize> parseSize(const QString& s) {
   return size;
 }
 
+bool batchRequested(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    for (const char* opt : {"--screenshot", "--screenshot-3d", "--bench-3d"})
+      if (std::strncmp(argv[i], opt, std::strlen(opt)) == 0) return true;
+  return false;
+}
+
+/// Waits until the 3D view has shown `frames` frames at the current time (textures load over
+/// the first frames), at most timeout_ms. False when it has no OpenGL or timed out.
+bool waitFor3dFrames(vizir::ui::SceneView* view, int frames, int timeout_ms) {
+  if (!view->openGlAvailable()) return false;
+  QElapsedTimer clock;
+  clock.start();
+  const int start = view->framesShown();
+  int seen = start;
+  view->setTime(view->time_s());
+  while (view->framesShown() - start < frames && clock.elapsed() < timeout_ms) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (view->framesShown() != seen) {
+      seen = view->framesShown();
+      view->setTime(view->time_s());  // another frame of the same time
+    }
+  }
+  return view->framesShown() - start >= frames;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (batchRequested(argc, argv) && !vizir::render::haveDisplay())
+    vizir::render::selectOsmesaPlatformUnlessSet();
+  vizir::render::prepareRenderEnvironment();
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("Vizir"));
   QApplication::setApplicationName(QStringLiteral("vizir"));
@@ -83,7 +125,15 @@ int main(int argc, char** argv) {
   const QCommandLineOption sizeOpt(QStringLiteral("size"),
                                    QStringLiteral("Window size for --screenshot [1280x800]."),
                                    QStringLiteral("WxH"), QStringLiteral("1280x800"));
-  parser.addOptions({shotOpt, timeOpt, sizeOpt});
+  const QCommandLineOption show3dOpt(QStringLiteral("show-3d"),
+                                     QStringLiteral("Raise the 3D view's dock (with --screenshot)."));
+  const QCommandLineOption shot3dOpt(QStringLiteral("screenshot-3d"),
+                                     QStringLiteral("Save a PNG of the 3D view's frame to FILE and exit."),
+                                     QStringLiteral("FILE.png"));
+  const QCommandLineOption bench3dOpt(QStringLiteral("bench-3d"),
+                                      QStringLiteral("Play the mission in the 3D view for SECONDS and print frames/s."),
+                                      QStringLiteral("SECONDS"));
+  parser.addOptions({shotOpt, timeOpt, sizeOpt, show3dOpt, shot3dOpt, bench3dOpt});
   if (!parser.parse(QApplication::arguments())) {
     printErr(QStringLiteral("vizir: ") + parser.errorText());
     return kExitBadInput;
@@ -111,7 +161,17 @@ int main(int argc, char** argv) {
     printErr(QStringLiteral("vizir: --size: '%1' is not WxH (64..16384 pixels each)").arg(parser.value(sizeOpt)));
     return kExitBadInput;
   }
-  const bool batch = parser.isSet(shotOpt);
+  if (parser.isSet(bench3dOpt)) {
+    bool ok = false;
+    const double seconds = parser.value(bench3dOpt).toDouble(&ok);
+    if (!ok || !(seconds > 0.0 && seconds <= 3600.0) || pos.size() != 1) {
+      printErr(QStringLiteral("vizir: --bench-3d SECONDS (0 < SECONDS <= 3600) needs one mission file"));
+      return kExitBadInput;
+    }
+    const QSize benchSize = parser.isSet(sizeOpt) ? *size : QSize(1280, 720);
+    return vizir::gui::runBench3d(pos.first(), seconds, benchSize, atTime);
+  }
+  const bool batch = parser.isSet(shotOpt) || parser.isSet(shot3dOpt);
 
   vizir::ui::MainWindowOptions opts;
   // A screenshot must not depend on (or change) the user's saved layout and recovery files.
@@ -134,13 +194,26 @@ int main(int argc, char** argv) {
     return app.exec();
   }
 
+  vizir::ui::SceneView* view3d = w.view3d()->view();
+  if (parser.isSet(show3dOpt) || parser.isSet(shot3dOpt)) w.view3d()->dock()->raise();
   w.resize(*size);
   w.show();
   QApplication::processEvents();
   QApplication::processEvents();
-  const QString out = parser.value(shotOpt);
+  if ((parser.isSet(show3dOpt) || parser.isSet(shot3dOpt)) && !pos.isEmpty() &&
+      !waitFor3dFrames(view3d, 3, 30000))
+    printErr(view3d->openGlAvailable()
+                 ? QStringLiteral("vizir: the 3D view drew no frame within 30 s")
+                 : QStringLiteral("vizir: no OpenGL on this platform: the 3D view is empty"));
   try {
-    vizir::ui::saveWidgetPng(&w, out);
+    if (parser.isSet(shotOpt)) vizir::ui::saveWidgetPng(&w, parser.value(shotOpt));
+    if (parser.isSet(shot3dOpt)) {
+      if (view3d->image().isNull()) {
+        printErr(QStringLiteral("vizir: --screenshot-3d: the 3D view has no frame (no mission, or no OpenGL)"));
+        return kExitFailure;
+      }
+      vizir::ui::saveImagePng(view3d->image(), parser.value(shot3dOpt));
+    }
   } catch (const std::exception& e) {
     printErr(QStringLiteral("vizir: --screenshot: ") + QString::fromLocal8Bit(e.what()));
     return kExitBadInput;

@@ -44,6 +44,7 @@
 #include "ui/panels/route_panel.hpp"
 #include "ui/panels/route_table.hpp"
 #include "ui/telemetry/telemetry_feature.hpp"
+#include "ui/view3d/view3d_feature.hpp"
 #include "ui/timeline/time_source.hpp"
 #include "ui/timeline/timeline_widget.hpp"
 #include "ui/worker/compute_controller.hpp"
@@ -94,6 +95,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   createStatusBar();
   createComputation();
   telemetry_ = new TelemetryFeature(this, fileMenu_, importAct_, viewMenu_);
+  view3d_ = new View3DFeature(this, viewMenu_);
 
   connect(doc_, &MissionDocument::pathChanged, this, [this] { updateTitle(); updateFileLabel(); });
   connect(doc_, &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });

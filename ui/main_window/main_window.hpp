@@ -35,6 +35,7 @@ class PlotsPanel;
 class MissionDocument;
 class RoutePanel;
 class TelemetryFeature;
+class View3DFeature;
 class TimeSource;
 class TimelineWidget;
 class MissionSummaryPanel;
@@ -58,6 +59,7 @@ class MainWindow : public QMainWindow {
   UserPrompts* prompts() const { return prompts_.get(); }
   /// File > Open Telemetry…, the Telemetry dock and its session (ui/telemetry).
   TelemetryFeature* telemetry() const { return telemetry_; }
+  View3DFeature* view3d() const { return view3d_; }
 
   MissionDocument* document() const { return doc_; }
   MissionSummaryPanel* summaryPanel() const { return summary_; }
@@ -135,6 +137,7 @@ class MainWindow : public QMainWindow {
   QMenu* fileMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   TelemetryFeature* telemetry_ = nullptr;
+  View3DFeature* view3d_ = nullptr;
   QLabel* fileLabel_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* timeLabel_ = nullptr;

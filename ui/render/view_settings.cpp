@@ -39,7 +39,8 @@ CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
                                         std::sin(view.elevation_deg * kDeg) * h);
       c.eye_m = dir * view.distance_m;
       c.centre_m = Eigen::Vector3d::Zero();
-      c.up = h;
+      // North up on the screen (the Earth's axis), unless looking along it: then the orbit normal.
+      c.up = std::abs(dir.z()) < 0.98 ? Eigen::Vector3d::UnitZ() : h;
       c.near_m = std::max(1e4, view.distance_m - 2e7) * 0.5;
       break;
     }

@@ -12,7 +12,7 @@ class TimeSource : public QObject {
   Q_OBJECT
 
  public:
-  static constexpr int kTick_ms = 40;
+  static constexpr int kTick_ms = 20;  // 50 Hz: the 3D view can show 30 frames/s
 
   explicit TimeSource(QObject* parent = nullptr);
 

@@ -8,8 +8,9 @@
 
 namespace vizir::ui {
 
-void saveWidgetPng(QWidget* w, const QString& path) {
-  const QImage img = w->grab().toImage();
+void saveWidgetPng(QWidget* w, const QString& path) { saveImagePng(w->grab().toImage(), path); }
+
+void saveImagePng(const QImage& img, const QString& path) {
   if (img.isNull()) throw std::runtime_error(path.toStdString() + ": nothing to grab");
   QSaveFile f(path);
   if (!f.open(QIODevice::WriteOnly))

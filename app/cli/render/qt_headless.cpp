@@ -1,25 +1,13 @@
 #include "app/cli/render/qt_headless.hpp"
 
-#include <climits>
-#include <filesystem>
-#include <unistd.h>
-
 #include "core/util/errors.hpp"
+#include "ui/render/headless_platform.hpp"
 #include "ui/render/scene_renderer.hpp"
 
 namespace vizir::cli {
 
 std::unique_ptr<QGuiApplication> makeHeadlessApplication() {
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-    char exe[PATH_MAX] = {};
-    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    const std::filesystem::path dir =
-        n > 0 ? std::filesystem::path(std::string(exe, size_t(n))).parent_path() : ".";
-    const std::filesystem::path plugins = dir.parent_path() / "plugins" / "platforms";
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM_PLUGIN_PATH"))
-      qputenv("QT_QPA_PLATFORM_PLUGIN_PATH", QByteArray::fromStdString(plugins.string()));
-    qputenv("QT_QPA_PLATFORM", "osmesa");
-  }
+  render::selectOsmesaPlatformUnlessSet();
   render::prepareRenderEnvironment();
   static int argc = 1;
   static char name[] = "vizir-cli";

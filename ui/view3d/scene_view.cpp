@@ -1,0 +1,302 @@
+#include "ui/view3d/scene_view.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+#include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/render/overlay.hpp"
+#include "ui/render/scene_renderer.hpp"
+
+namespace vizir::ui {
+namespace {
+
+bool probeOpenGl() {
+  QOffscreenSurface surface;
+  surface.setFormat(QSurfaceFormat::defaultFormat());
+  surface.create();
+  QOpenGLContext ctx;
+  ctx.setFormat(QSurfaceFormat::defaultFormat());
+  return surface.isValid() && ctx.create() && ctx.makeCurrent(&surface);
+}
+
+constexpr render::ViewKind kViews[] = {render::ViewKind::Orbit, render::ViewKind::Chase,
+                                       render::ViewKind::Sensor, render::ViewKind::Free};
+
+render::ViewSettings defaultsFor(render::ViewKind kind) {
+  render::ViewSettings v;
+  v.kind = kind;
+  if (kind == render::ViewKind::Chase) v.distance_m = 2.5e6;
+  return v;
+}
+
+}  // namespace
+
+SceneView::SceneView(QWidget* parent) : QWidget(parent), gl_(probeOpenGl()) {
+  setObjectName(QStringLiteral("sceneView"));
+  setMinimumSize(320, 200);
+  bar_ = new QWidget(this);
+  auto* row = new QHBoxLayout(bar_);
+  row->setContentsMargins(4, 2, 4, 2);
+  viewBox_ = new QComboBox(bar_);
+  viewBox_->setObjectName(QStringLiteral("viewKindBox"));
+  for (render::ViewKind k : kViews) viewBox_->addItem(tr(render::toString(k)));
+  viewBox_->setToolTip(tr("Camera: Earth-centred orbit, chase behind the satellite, through the "
+                          "sensor, or free (stays where you put it)"));
+  driveBox_ = new QComboBox(bar_);
+  driveBox_->setObjectName(QStringLiteral("driveBox"));
+  driveBox_->addItems({tr("guidance"), tr("closed loop")});
+  driveBox_->setToolTip(tr("The attitude shown: the guidance law's, or the simulated closed loop's"));
+  besideBox_ = new QCheckBox(tr("beside telemetry"), bar_);
+  besideBox_->setObjectName(QStringLiteral("besideTelemetryBox"));
+  besideBox_->setToolTip(tr("Two scenes: telemetry-driven (left) and simulation-driven (right)"));
+  besideBox_->setEnabled(false);
+  fpsLabel_ = new QLabel(bar_);
+  fpsLabel_->setObjectName(QStringLiteral("fpsLabel"));
+  row->addWidget(new QLabel(tr("View"), bar_));
+  row->addWidget(viewBox_);
+  row->addWidget(new QLabel(tr("Attitude"), bar_));
+  row->addWidget(driveBox_);
+  row->addWidget(besideBox_);
+  row->addStretch(1);
+  row->addWidget(fpsLabel_);
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->addWidget(bar_);
+  column->addStretch(1);
+
+  connect(viewBox_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
+    render::ViewSettings v = defaultsFor(kViews[i]);
+    if (v.kind == render::ViewKind::Free && !frame_.main.orbit_eci_m.empty()) {
+      const render::CameraSetup c = render::cameraFor(view_, frame_.main);  // start where we are
+      v.free_eye_eci_m = c.eye_m;
+      v.free_centre_eci_m = c.centre_m;
+      v.free_up_eci = c.up;
+      v.fov_deg = c.fov_deg;
+    }
+    setViewSettings(v);
+  });
+  connect(driveBox_, qOverload<int>(&QComboBox::activated), this, [this] { requestFrame(); });
+  connect(besideBox_, &QCheckBox::toggled, this, [this] { requestFrame(); });
+  connect(&watcher_, &QFutureWatcher<SceneFrame>::finished, this, &SceneView::frameBuilt);
+  if (!gl_) fpsLabel_->setText(tr("no OpenGL on this platform"));
+}
+
+SceneView::~SceneView() { watcher_.waitForFinished(); }
+
+render::SceneDrive SceneView::drive() const {
+  return driveBox_->currentIndex() == 1 ? render::SceneDrive::Simulation : render::SceneDrive::Guidance;
+}
+
+void SceneView::setDrive(render::SceneDrive d) {
+  driveBox_->setCurrentIndex(d == render::SceneDrive::Simulation ? 1 : 0);
+  requestFrame();
+}
+
+bool SceneView::sideBySide() const { return telemetry_ && besideBox_->isChecked(); }
+
+void SceneView::setSideBySide(bool on) { besideBox_->setChecked(on); }
+
+void SceneView::setViewSettings(const render::ViewSettings& view) {
+  view_ = view;
+  viewBox_->setCurrentIndex(int(std::find(std::begin(kViews), std::end(kViews), view.kind) -
+                                std::begin(kViews)));
+  emit viewSettingsChanged();
+  requestFrame();
+}
+
+void SceneView::setResult(const ComputeResultPtr& result) {
+  // Building the source samples the routes' ground lines: small, but not GUI-thread work either;
+  // it is part of the next frame's job.
+  source_.reset();
+  pendingResult_ = result;
+  ++resultGeneration_;
+  requestFrame();
+}
+
+void SceneView::setTime(double t_s) {
+  t_s_ = t_s;
+  requestFrame();
+}
+
+void SceneView::setTelemetry(std::shared_ptr<const TelemetryReplay> replay) {
+  telemetry_ = std::move(replay);
+  besideBox_->setEnabled(telemetry_ != nullptr);
+  if (telemetry_) besideBox_->setChecked(true);
+  requestFrame();
+}
+
+QSize SceneView::paneSize() const {
+  const QRect r = imageRect();
+  const int w = sideBySide() ? std::max(16, r.width() / 2) : std::max(16, r.width());
+  return {w, std::max(16, r.height())};
+}
+
+int SceneView::barHeight() const { return bar_->sizeHint().height(); }
+
+QRect SceneView::imageRect() const {
+  const int top = barHeight();
+  return QRect(0, top, width(), std::max(1, height() - top));
+}
+
+void SceneView::requestFrame() {
+  if (!gl_ || !isVisible()) return;
+  if (busy_) {  // the frame in flight finishes first; then the newest state is drawn
+    dirty_ = true;
+    return;
+  }
+  if (!source_ && !pendingResult_) return;
+  busy_ = true;
+  dirty_ = false;
+  inflightGeneration_ = resultGeneration_;
+  const double t = t_s_;
+  const render::SceneDrive d = drive();
+  const auto telemetry = sideBySide() ? telemetry_ : nullptr;
+  auto source = source_;
+  const ComputeResultPtr result = source ? nullptr : pendingResult_;
+  watcher_.setFuture(QtConcurrent::run([source, result, t, d, telemetry]() mutable {
+    SceneFrame f;
+    try {  // results it cannot sample: said in the view
+      if (!source) source = SceneSource::make(result);
+      if (source) f = source->frameAt(std::clamp(t, source->t0_s(), source->t1_s()), d, telemetry);
+    } catch (const std::exception& e) {
+      f = SceneFrame{};
+      f.error = e.what();
+    }
+    f.source = source;
+    return f;
+  }));
+}
+
+void SceneView::frameBuilt() {
+  frame_ = watcher_.result();
+  const bool current = inflightGeneration_ == resultGeneration_;
+  if (current && !source_ && frame_.source) {
+    source_ = frame_.source;
+    pendingResult_.reset();
+  }
+  if (!frame_.source || !frame_.error.empty() || !current) {  // nothing to show, or an old result's
+    busy_ = false;
+    if (current) {
+      pendingResult_.reset();
+      image_ = QImage();
+      error_ = QString::fromStdString(frame_.error);
+      update();
+    }
+    if (dirty_ || !current) requestFrame();
+    return;
+  }
+  if (!renderer_) renderer_ = std::make_unique<render::SceneRenderer>(paneSize());  // on first use
+  renderer_->resize(paneSize());
+  renderPane(frame_.telemetry ? 0 : 1);
+}
+
+void SceneView::renderPane(int pane) {
+  // Pane 0: telemetry (left, only side by side); pane 1: guidance or closed loop.
+  const render::SceneState& scene = pane == 0 ? *frame_.telemetry : frame_.main;
+  renderer_->renderAsync(scene, view_, [this, pane](QImage img) {
+    render::SceneState& s = pane == 0 ? *frame_.telemetry : frame_.main;
+    render::paintOverlay(img, s);
+    panes_[pane] = std::move(img);
+    if (pane == 0) renderPane(1);
+    else showFrame();
+  });
+}
+
+void SceneView::showFrame() {
+  const bool two = frame_.telemetry.has_value();
+  if (!two) {
+    image_ = panes_[1];
+  } else {
+    image_ = QImage(panes_[0].width() + panes_[1].width(), panes_[1].height(), QImage::Format_RGB32);
+    QPainter p(&image_);
+    p.drawImage(0, 0, panes_[0]);
+    p.drawImage(panes_[0].width(), 0, panes_[1]);
+    p.setPen(QColor(200, 200, 200));
+    p.drawLine(panes_[0].width(), 0, panes_[0].width(), image_.height());
+  }
+  error_.clear();
+  ++frames_;
+  ++fpsFrames_;
+  if (!fpsClock_.isValid()) fpsClock_.start();
+  if (fpsClock_.elapsed() >= 1000) {
+    fps_ = fpsFrames_ * 1000.0 / fpsClock_.restart();
+    fpsFrames_ = 0;
+    fpsLabel_->setText(tr("%1 frames/s").arg(fps_, 0, 'f', 1));
+  }
+  update(imageRect());
+  busy_ = false;
+  emit frameShown();
+  if (dirty_) requestFrame();
+}
+
+void SceneView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  const QRect r = imageRect();
+  p.fillRect(r, QColor(2, 2, 8));
+  if (!image_.isNull()) {
+    p.drawImage(r.topLeft(), image_);
+    return;
+  }
+  p.setPen(QColor(200, 200, 200));
+  p.drawText(r, Qt::AlignCenter | Qt::TextWordWrap,
+             !error_.isEmpty() ? error_ : gl_ ? tr("The 3D view appears once the mission is computed.")
+                 : tr("No OpenGL on this platform: the 3D view needs a display (X11, Wayland) "
+                      "or the project's osmesa platform (QT_QPA_PLATFORM=osmesa)."));
+}
+
+void SceneView::resizeEvent(QResizeEvent*) { requestFrame(); }
+
+void SceneView::showEvent(QShowEvent*) { requestFrame(); }  // hidden, it kept the time only
+
+void SceneView::mousePressEvent(QMouseEvent* e) { lastMouse_ = e->position().toPoint(); }
+
+void SceneView::mouseMoveEvent(QMouseEvent* e) {
+  if (!(e->buttons() & Qt::LeftButton)) return;
+  const QPoint d = e->position().toPoint() - lastMouse_;
+  lastMouse_ = e->position().toPoint();
+  render::ViewSettings v = view_;
+  if (v.kind == render::ViewKind::Free) {  // turn the eye about the centre
+    const Eigen::Vector3d back = v.free_eye_eci_m - v.free_centre_eci_m;
+    const Eigen::Vector3d up = v.free_up_eci.normalized();
+    const Eigen::Vector3d right = back.cross(up).normalized();
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd(-d.x() * 0.005, up) * Eigen::AngleAxisd(d.y() * 0.005, right)).toRotationMatrix();
+    v.free_eye_eci_m = v.free_centre_eci_m + turn * back;
+    v.free_up_eci = turn * up;
+  } else if (v.kind != render::ViewKind::Sensor) {
+    v.azimuth_deg = std::remainder(v.azimuth_deg - d.x() * 0.3, 360.0);
+    v.elevation_deg = std::clamp(v.elevation_deg + d.y() * 0.3, -89.0, 89.0);
+  } else {
+    return;
+  }
+  setViewSettings(v);
+}
+
+void SceneView::mouseDoubleClickEvent(QMouseEvent*) { setViewSettings(defaultsFor(view_.kind)); }
+
+void SceneView::wheelEvent(QWheelEvent* e) {
+  const double f = std::pow(0.9, e->angleDelta().y() / 120.0);
+  render::ViewSettings v = view_;
+  switch (v.kind) {
+    case render::ViewKind::Sensor: v.sensor_fov_deg = std::clamp(v.sensor_fov_deg * f, 0.05, 60.0); break;
+    case render::ViewKind::Free:
+      v.free_eye_eci_m = v.free_centre_eci_m + (v.free_eye_eci_m - v.free_centre_eci_m) * f;
+      break;
+    case render::ViewKind::Orbit: v.distance_m = std::clamp(v.distance_m * f, 7.5e6, 3e8); break;
+    case render::ViewKind::Chase: v.distance_m = std::clamp(v.distance_m * f, 1e4, 3e7); break;
+  }
+  setViewSettings(v);
+  e->accept();
+}
+
+}  // namespace vizir::ui

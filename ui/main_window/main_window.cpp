@@ -34,6 +34,7 @@
 #include "ui/document/mission_document.hpp"
 #include "ui/document/recent_files.hpp"
 #include "ui/document/geojson_routes.hpp"
+#include "ui/imv/imv_maps_view.hpp"
 #include "ui/imv/imv_view.hpp"
 #include "ui/map/map_model.hpp"
 #include "ui/plots/plots_panel.hpp"
@@ -55,7 +56,7 @@ namespace {
 const char* const kGeometryKey = "mainWindow/geometry";
 const char* const kStateKey = "mainWindow/state";
 // Bump when docks or tool bars change so an old saved state is not applied to a new layout.
-constexpr int kLayoutVersion = 2;
+constexpr int kLayoutVersion = 3;
 
 QStringList toQStringList(const std::vector<std::string>& v) {
   QStringList out;
@@ -213,6 +214,13 @@ void MainWindow::createDocks() {
   imvDock->setObjectName(QStringLiteral("imvDock"));
   imvDock->setWidget(imv_);
   addDockWidget(Qt::RightDockWidgetArea, imvDock);
+  auto* imvMaps = new ImvMapsView(this);
+  auto* imvMapsDock = new QDockWidget(tr("IMV maps"), this);
+  imvMapsDock->setObjectName(QStringLiteral("imvMapsDock"));
+  imvMapsDock->setWidget(imvMaps);
+  addDockWidget(Qt::RightDockWidgetArea, imvMapsDock);
+  connect(compute_, &ComputeController::resultChanged, imvMaps, &ImvMapsView::setResult);
+  connect(time_, &TimeSource::timeChanged, imvMaps, &ImvMapsView::setTime);
   connect(mapModel_, &MapModel::selectionChanged, plots_,
           [this](int route, int) { plots_->setSelectedRoute(route); });
 
@@ -238,6 +246,7 @@ void MainWindow::createDocks() {
   tabifyDockWidget(routeDock, formsDock);
   tabifyDockWidget(formsDock, plotsDock);
   tabifyDockWidget(plotsDock, imvDock);
+  tabifyDockWidget(imvDock, imvMapsDock);
   summaryDock->raise();
   resizeDocks({summaryDock, messagesDock_}, {400, 90}, Qt::Vertical);
   resizeDocks({summaryDock}, {470}, Qt::Horizontal);
@@ -251,6 +260,7 @@ void MainWindow::createDocks() {
   viewMenu_->addAction(timeBar->toggleViewAction());
   viewMenu_->addAction(plotsDock->toggleViewAction());
   viewMenu_->addAction(imvDock->toggleViewAction());
+  viewMenu_->addAction(imvMapsDock->toggleViewAction());
   viewMenu_->addSeparator();
   viewMenu_->addAction(fileToolBar_->toggleViewAction());
   viewMenu_->addAction(routeToolBar_->toggleViewAction());

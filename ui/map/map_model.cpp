@@ -24,13 +24,16 @@ void MapModel::setPreview(int route, std::vector<LatLonDeg> points) {
   previewRoute_ = route;
   preview_ = std::move(points);
   updateVisibility();
+  updateCurvature(route);
   emit changed();
 }
 
 void MapModel::clearPreview() {
+  const int route = previewRoute_;
   previewRoute_ = -1;
   preview_.clear();
   updateVisibility();
+  if (route >= 0) updateCurvature(route);
   emit changed();
 }
 
@@ -46,6 +49,7 @@ void MapModel::setMission(const Mission& m) {
   if (selRoute_ >= 0 && selPoint_ >= static_cast<int>(routePoints(m.routes[selRoute_]).size()))
     select(selRoute_, -1);
   updateVisibility();
+  updateCurvature(-1);
   emit changed();
 }
 
@@ -53,6 +57,7 @@ void MapModel::setResult(const ComputeResultPtr& r) {
   result_ = r;
   updateInstant();
   updateVisibility();
+  updateCurvature(-1);
   emit changed();
 }
 
@@ -105,6 +110,20 @@ void MapModel::updateVisibility() {
   const double t0 = std::clamp(spec.start_s, result_->span_t0_s, result_->span_t1_s);
   const double t1 = std::clamp(spec.start_s + spec.duration_s.value_or(60.0), t0, result_->span_t1_s);
   for (const LatLonDeg& p : pts) visibility_.point_off_nadir_deg.push_back(minOffNadirDeg(env, p, spec.height_m, t0, t1));
+}
+
+const std::optional<RouteCurvatureMarks>& MapModel::curvatureMarks(int route) const {
+  static const std::optional<RouteCurvatureMarks> none;
+  return route >= 0 && route < static_cast<int>(curvature_.size()) ? curvature_[route] : none;
+}
+
+void MapModel::updateCurvature(int route) {
+  const int n = static_cast<int>(mission_.routes.size());
+  curvature_.resize(static_cast<size_t>(n));
+  const GuidanceEnvironment* env = result_ ? result_->environment.get() : nullptr;
+  const double t0 = result_ ? result_->span_t0_s : 0.0, t1 = result_ ? result_->span_t1_s : 0.0;
+  for (int k = route < 0 ? 0 : route; k < (route < 0 ? n : std::min(n, route + 1)); ++k)
+    curvature_[k] = routeCurvatureMarks(mission_, mission_.routes[k], pointsOf(k), env, t0, t1);
 }
 
 double MapModel::snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const {

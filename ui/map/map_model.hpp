@@ -11,6 +11,7 @@
 
 #include "core/mission/mission.hpp"
 #include "ui/map/map_view.hpp"
+#include "ui/map/route_curvature_marks.hpp"
 #include "ui/map/route_visibility.hpp"
 #include "ui/worker/guidance_worker.hpp"
 
@@ -56,6 +57,10 @@ class MapModel : public QObject {
     std::vector<double> point_off_nadir_deg;
   };
   const Visibility& visibility() const { return visibility_; }
+  /// Curvature marks of each route (route_curvature_marks.hpp; nullopt but for curve routes of
+  /// three points or more), for the current points (the preview while dragging). Computed when
+  /// the mission, the result or a preview changes, never while painting.
+  const std::optional<RouteCurvatureMarks>& curvatureMarks(int route) const;
   /// t snapped into the nearest window in which `points` are seen (t itself when none).
   double snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const;
 
@@ -72,6 +77,7 @@ class MapModel : public QObject {
  private:
   void updateInstant();
   void updateVisibility();
+  void updateCurvature(int route);  ///< -1: every route
 
   QImage day_;
   QString dayProblem_;
@@ -85,6 +91,7 @@ class MapModel : public QObject {
   int previewRoute_ = -1;
   std::vector<LatLonDeg> preview_;
   Visibility visibility_;
+  std::vector<std::optional<RouteCurvatureMarks>> curvature_;
 };
 
 }  // namespace vizir::ui

@@ -287,6 +287,13 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
       } else {
         p.drawPolyline(u.poly);
       }
+      // Spans of a curve route beyond 000 eq 12's curvature limit, over whatever colour.
+      if (const auto& marks = m.curvatureMarks(k))
+        for (int i = 0; i < static_cast<int>(marks->spans.size()) && i + 1 < u.poly.size(); ++i)
+          if (marks->spans[i].beyond) {
+            p.setPen(QPen(kCurvatureBad, 5, Qt::SolidLine, Qt::RoundCap));
+            p.drawLine(u.poly[i], u.poly[i + 1]);
+          }
       for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
         const bool selPt = sel && i == m.selectedPoint();
         p.setPen(QPen(Qt::black, 1));
@@ -303,6 +310,8 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
 
 void drawCaption(QPainter& p, const MapView& v, const MapModel& m) {
   QString text = QStringLiteral("t = %1 s").arg(m.time_s(), 0, 'f', 1);
+  const QString bend = curvatureStatus(m);
+  if (!bend.isEmpty()) text += QStringLiteral("   ") + bend;
   if (!m.dayImageProblem().isEmpty()) text += QStringLiteral("   ") + m.dayImageProblem();
   QFont f = p.font();
   f.setPointSizeF(9);
@@ -316,6 +325,20 @@ void drawCaption(QPainter& p, const MapView& v, const MapModel& m) {
 }
 
 }  // namespace
+
+QString curvatureStatus(const MapModel& m) {
+  const int n = static_cast<int>(m.mission().routes.size());
+  auto bent = [&](int r) { return m.curvatureMarks(r) && m.curvatureMarks(r)->anyBeyond(); };
+  int k = m.selectedRoute();
+  for (int r = 0; r < n && !bent(k); ++r) k = r;
+  if (!bent(k)) return {};
+  const RouteCurvatureMarks& c = *m.curvatureMarks(k);
+  const std::string& name = m.mission().routes[k].name;
+  return QStringLiteral("%1: curvature %2 1/m > limit %3 1/m (000 eq 12)")
+      .arg(name.empty() ? QStringLiteral("route %1").arg(k) : QString::fromStdString(name))
+      .arg(c.spans[c.worstSpan()].max_curvature_1_m, 0, 'g', 3)
+      .arg(c.limit_1_m, 0, 'g', 3);
+}
 
 QColor offNadirColour(double off_nadir_deg, double limit_deg) {
   if (off_nadir_deg > limit_deg) return kRouteBad;

@@ -3,10 +3,12 @@
 // ticks, routes (red when the plan found them out of reach), boresight traces (red beyond the
 // field of regard), the swath swept so far and each array's footprint now; for the selected
 // route, the ground track's visibility windows (thick green, with their times) and its points
-// and segments coloured by off-nadir angle (offNadirColour).
+// and segments coloured by off-nadir angle (offNadirColour); spans of curve routes beyond the
+// curvature limit (MapModel::curvatureMarks) thick red, and the worst one named in the caption.
 #pragma once
 
 #include <QColor>
+#include <QString>
 
 class QPainter;
 
@@ -24,6 +26,11 @@ struct MapPaintOptions {
 
 /// Share of the field of regard beyond which a route turns amber.
 constexpr double kOffNadirAmberFraction = 0.8;
+/// Spans of curve routes beyond 000 eq 12's curvature limit.
+inline const QColor kCurvatureBad{230, 40, 40};
+/// "NAME: curvature K 1/m > limit L 1/m (000 eq 12)" for the selected route if it has spans
+/// beyond the limit, else the first route that has; "" when none.
+QString curvatureStatus(const MapModel& model);
 /// Green up to 0.8 of the limit, amber up to the limit, red beyond.
 QColor offNadirColour(double off_nadir_deg, double limit_deg);
 

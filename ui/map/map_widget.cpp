@@ -2,10 +2,13 @@
 
 #include <QContextMenuEvent>
 #include <QMouseEvent>
+#include <QHelpEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <cmath>
 
+#include "ui/map/curvature_tip.hpp"
 #include "ui/map/map_model.hpp"
 #include "ui/map/map_painter.hpp"
 #include "ui/map/map_route_editor.hpp"
@@ -103,5 +106,16 @@ void MapWidget::keyPressEvent(QKeyEvent* e) {
 void MapWidget::contextMenuEvent(QContextMenuEvent* e) { editor_->contextMenu(view_, e, this); }
 
 void MapWidget::leaveEvent(QEvent*) { emit cursorLeft(); }
+
+bool MapWidget::event(QEvent* e) {
+  if (e->type() != QEvent::ToolTip) return QWidget::event(e);
+  auto* h = static_cast<QHelpEvent*>(e);
+  const QString tip = curvatureTip(view_, *model_, h->pos());
+  if (tip.isEmpty())
+    QToolTip::hideText();
+  else
+    QToolTip::showText(h->globalPos(), tip, this);
+  return true;
+}
 
 }  // namespace vizir::ui

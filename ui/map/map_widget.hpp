@@ -39,6 +39,7 @@ class MapWidget : public QWidget {
   void keyPressEvent(QKeyEvent* e) override;
   void contextMenuEvent(QContextMenuEvent* e) override;
   void leaveEvent(QEvent*) override;
+  bool event(QEvent* e) override;  ///< tooltips: curvature of a curve route's span
 
  private:
   void fit();

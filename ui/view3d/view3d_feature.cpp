@@ -19,8 +19,8 @@ View3DFeature::View3DFeature(MainWindow* window, QMenu* viewMenu) : QObject(wind
   dock_->setObjectName(QStringLiteral("view3dDock"));
   dock_->setWidget(view_);
   window->addDockWidget(Qt::RightDockWidgetArea, dock_);
-  // In the tab group beside the map (after "Image motion"), so the map keeps its size.
-  if (auto* imv = window->findChild<QDockWidget*>(QStringLiteral("imvDock"))) {
+  // In the tab group beside the map (after "IMV maps"), so the map keeps its size.
+  if (auto* imv = window->findChild<QDockWidget*>(QStringLiteral("imvMapsDock"))) {
     window->tabifyDockWidget(imv, dock_);
     if (auto* first = window->findChild<QDockWidget*>(QStringLiteral("missionDock"))) first->raise();
   }

@@ -1,10 +1,12 @@
 // vizir [MISSION.json] [--screenshot FILE.png] [--at-time T_S] [--size WxH] [--show-3d]
-//       [--screenshot-3d FILE.png] [--bench-3d SECONDS]
+//       [--screenshot-3d FILE.png] [--bench-3d SECONDS] [--telemetry FILE]
 // Interactive: opens the main window (and the mission, reporting its errors in a dialog).
 // --screenshot: batch; opens the mission (bad input: message on stderr, exit 2, no window),
 // computes its guidance synchronously, sets the time (--at-time), lays the window out at
 // --size, saves a PNG of the whole window (map in the centre) atomically and exits 0.
-// --show-3d raises the 3D view's dock first; --screenshot-3d saves the 3D view's own frame.
+// --telemetry opens a telemetry file (CSV, OEM, AEM) after the mission, as File > Open Telemetry
+// does (in batch: waits for it; a bad file is reported on stderr, exit 2); the 3D view then shows
+// it beside the simulation. --show-3d raises the 3D view's dock first; --screenshot-3d saves the 3D view's own frame.
 // --bench-3d: plays the mission in the 3D view (at --size, default 1280x720) for SECONDS of
 // wall time and prints the frames per second (bench_3d.cpp).
 // Batch runs without a display use the project's osmesa platform (OpenGL for the 3D view).
@@ -26,6 +28,8 @@
 #include "app/gui/bench_3d.hpp"
 #include "ui/main_window/main_window.hpp"
 #include "ui/render/headless_platform.hpp"
+#include "ui/telemetry/telemetry_feature.hpp"
+#include "ui/telemetry/telemetry_session.hpp"
 #include "ui/render/scene_renderer.hpp"
 #include "ui/view3d/scene_view.hpp"
 #include "ui/view3d/view3d_feature.hpp"
@@ -133,7 +137,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption bench3dOpt(QStringLiteral("bench-3d"),
                                       QStringLiteral("Play the mission in the 3D view for SECONDS and print frames/s."),
                                       QStringLiteral("SECONDS"));
-  parser.addOptions({shotOpt, timeOpt, sizeOpt, show3dOpt, shot3dOpt, bench3dOpt});
+  const QCommandLineOption telemetryOpt(QStringLiteral("telemetry"),
+                                        QStringLiteral("Open a telemetry file (CSV, OEM, AEM) beside the mission."),
+                                        QStringLiteral("FILE"));
+  parser.addOptions({shotOpt, timeOpt, sizeOpt, show3dOpt, shot3dOpt, bench3dOpt, telemetryOpt});
   if (!parser.parse(QApplication::arguments())) {
     printErr(QStringLiteral("vizir: ") + parser.errorText());
     return kExitBadInput;
@@ -188,6 +195,19 @@ int main(int argc, char** argv) {
   // A screenshot shows the computed routes: compute here, before the picture, not in the worker.
   if (batch && !pos.isEmpty()) w.computeNow();
   if (atTime) w.setMissionTime(atTime);
+  if (parser.isSet(telemetryOpt)) {
+    vizir::ui::TelemetryFeature* tm = w.telemetry();
+    bool failed = false;
+    QObject::connect(tm->session(), &vizir::ui::TelemetrySession::failed, &w, [&failed] { failed = true; });
+    tm->openFile(parser.value(telemetryOpt));
+    if (batch) {  // the replay is built on a worker thread: wait for it
+      QElapsedTimer clock;
+      clock.start();
+      while (!failed && (!tm->session()->isLoaded() || tm->session()->isBusy()) && clock.elapsed() < 60000)
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+      if (failed || !tm->session()->isLoaded()) return kExitBadInput;
+    }
+  }
 
   if (!batch) {
     w.show();

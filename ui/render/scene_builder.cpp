@@ -9,6 +9,7 @@
 #include "core/imaging/sight.hpp"
 #include "core/mission/mission_names.hpp"
 #include "core/simulation/plan_reference.hpp"
+#include "core/telemetry/replay_discrepancy.hpp"
 #include "core/time/utc_time.hpp"
 
 namespace vizir::render {
@@ -286,6 +287,13 @@ SceneState SceneBuilder::atTelemetry(const ReplaySample& tm) const {
   s.q_cam_from_eci = g.q_cam_from_eci;
   const SceneStretch* st = activeStretch(tm.t_s);
   addCamera(s, g, st ? st->guidance->reference_array : 0, st ? st->guidance->height_m : 0.0);
+  if (st) {  // how far the telemetry is from the plan (core/telemetry/replay_discrepancy.hpp)
+    const Discrepancy d =
+        discrepancyAgainst(tm, st->plan->sample(*st->guidance, tm.t_s), q_cam_from_body_);
+    s.overlay.push_back(fmt("vs plan: attitude %.4f deg, rate %.4f deg/s", d.attitude_angle_rad * kRadToDeg,
+                            d.rate_difference_rad_s * kRadToDeg));
+    if (d.has_position) s.overlay.back() += fmt(", position %.1f m", d.position_difference_m);
+  }
   addBoresight(s, sc.R_ecef_from_eci, g.ecef.r_m);
   return s;
 }

@@ -115,7 +115,9 @@ void SceneRenderer::renderAsync(const SceneState& scene, const ViewSettings& vie
   d_->busy = true;
   d_->scene->update(scene, view, double(size_.width()) / size_.height(), d_->camera);
   QRenderCaptureReply* reply = d_->capture->requestCapture(QRect(QPoint(), size_));
-  pump();
+  // Frames start from the event loop, never from inside one: a request made in `done` (the
+  // capture's completed signal, emitted while Qt 3D processes a frame) would re-enter it.
+  QTimer::singleShot(0, this, &SceneRenderer::pump);
   connect(reply, &QRenderCaptureReply::completed, this, [this, reply, done]() {
     QImage img = reply->image().convertToFormat(QImage::Format_RGB32);
     reply->deleteLater();

@@ -131,7 +131,10 @@ void SceneView::setTime(double t_s) {
 void SceneView::setTelemetry(std::shared_ptr<const TelemetryReplay> replay) {
   telemetry_ = std::move(replay);
   besideBox_->setEnabled(telemetry_ != nullptr);
-  if (telemetry_) besideBox_->setChecked(true);
+  if (telemetry_) {  // telemetry beside what the simulation expected
+    besideBox_->setChecked(true);
+    driveBox_->setCurrentIndex(1);
+  }
   requestFrame();
 }
 

@@ -18,7 +18,7 @@ core_pkgs=(build-essential cmake ninja-build ccache pkg-config git
            libgtest-dev libgmock-dev googletest libbenchmark-dev librapidcheck-dev clang)
 gui_pkgs=(qt6-base-dev qt6-base-private-dev qt6-3d-dev libqt6opengl6-dev qt6-charts-dev
           libosmesa6-dev libgl-dev xvfb xauth xplanet-images fonts-dejavu-core
-          libxkbcommon-dev libfontconfig-dev)
+          libxkbcommon-dev libfontconfig-dev ffmpeg)  # ffmpeg: render --video
 pkgs=("${core_pkgs[@]}")
 [ "$gui" = ON ] && pkgs+=("${gui_pkgs[@]}")
 

@@ -15,9 +15,16 @@ if(TARGET vizir_render)
     add_test(NAME cli.render.video_without_ffmpeg
              COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI} -DEXPECT_RC=2
                      "-DEXPECT_STDERR=ffmpeg is not installed"
-                     "-DARGS=render;${VIZIR_DEMO};--video;x.mp4;--out;${CMAKE_CURRENT_BINARY_DIR}/render_novideo"
+                     "-DARGS=render;${VIZIR_DEMO};--from;560;--to;560;--video;x.mp4;--out;${CMAKE_CURRENT_BINARY_DIR}/render_novideo"
                      -P ${CMAKE_CURRENT_LIST_DIR}/expect_exit.cmake)
     set_tests_properties(cli.render.video_without_ffmpeg PROPERTIES LABELS render)
+  else()  # with ffmpeg (scripts/setup.sh installs it), the video has every frame
+    find_program(VIZIR_FFPROBE ffprobe REQUIRED)
+    add_test(NAME cli.render.video
+             COMMAND ${CMAKE_COMMAND} -DVIZIR_CLI=${VIZIR_CLI} -DMISSION=${VIZIR_DEMO}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_video -DFFPROBE=${VIZIR_FFPROBE}
+                     -P ${CMAKE_CURRENT_LIST_DIR}/render_video.cmake)
+    set_tests_properties(cli.render.video PROPERTIES LABELS render TIMEOUT 120)
   endif()
   set_tests_properties(cli.render.frames cli.render.bad_size PROPERTIES LABELS render TIMEOUT 300)
 endif()

@@ -1,13 +1,16 @@
 # ctest driver: `vizir MISSION --screenshot out.png --size 800x600` exits 0 and leaves an
 # 800x600 PNG (read from the IHDR chunk) and no temporary file beside it.
 # -DVIZIR=... -DMISSION=resources/missions/demo.json -DWORK=dir
+# [-DRUN_ENV=VAR=value|...] (e.g. the Qt platform) [-DLAUNCHER=xvfb-run|-a|...] ('|' separates)
+string(REPLACE "|" ";" RUN_ENV "${RUN_ENV}")
+string(REPLACE "|" ";" LAUNCHER "${LAUNCHER}")
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 if(NOT EXISTS "${MISSION}")
   message(FATAL_ERROR "no demo mission ${MISSION}")
 endif()
 set(out ${WORK}/out.png)
-execute_process(COMMAND ${VIZIR} ${MISSION} --screenshot ${out} --size 800x600 --at-time 560
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${RUN_ENV} ${LAUNCHER} ${VIZIR} ${MISSION} --screenshot ${out} --size 800x600 --at-time 560
                 RESULT_VARIABLE rc OUTPUT_VARIABLE so ERROR_VARIABLE se TIMEOUT 90)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "vizir exited with '${rc}'\nstdout: ${so}\nstderr: ${se}")

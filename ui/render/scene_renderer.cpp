@@ -33,6 +33,9 @@ void prepareRenderEnvironment() {
   f.setRenderableType(QSurfaceFormat::OpenGL);
   f.setProfile(QSurfaceFormat::CoreProfile);
   f.setVersion(3, 3);
+  // Not forward-compatible (what xcb's GLX asks for without this): there glLineWidth > 1 is an
+  // error, so the window drew 1-pixel lines where osmesa drew the scene's 1.5 and 2.5 px ones.
+  f.setOption(QSurfaceFormat::DeprecatedFunctions);
   f.setDepthBufferSize(24);
   f.setStencilBufferSize(8);
   QSurfaceFormat::setDefaultFormat(f);

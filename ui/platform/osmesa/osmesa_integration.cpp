@@ -3,6 +3,7 @@
 #include <QOpenGLContext>
 #include <QtGui/private/qgenericunixeventdispatcher_p.h>
 #include <QtGui/private/qgenericunixfontdatabase_p.h>
+#include <QtGui/private/qgenericunixthemes_p.h>
 #include <QImage>
 #include <QPainter>
 #include <QWindow>
@@ -43,6 +44,14 @@ class OsmesaBackingStore : public QPlatformBackingStore {
 };
 
 }  // namespace
+
+// QGenericUnixTheme::themeNames() asks the integration's services for the desktop (we have none):
+// a batch run has no desktop session anyway, where xcb picks "generic" too.
+QStringList OsmesaIntegration::themeNames() const { return {QStringLiteral("generic")}; }
+
+QPlatformTheme* OsmesaIntegration::createPlatformTheme(const QString& name) const {
+  return QGenericUnixTheme::createUnixTheme(name);
+}
 
 OsmesaIntegration::OsmesaIntegration() : fonts_(std::make_unique<QGenericUnixFontDatabase>()) {}
 

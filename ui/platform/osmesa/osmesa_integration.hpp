@@ -32,6 +32,10 @@ class OsmesaIntegration : public QPlatformIntegration {
   QAbstractEventDispatcher* createEventDispatcher() const override;
   QPlatformFontDatabase* fontDatabase() const override { return fonts_.get(); }
   QOpenGLContext::OpenGLModuleType openGLModuleType() override { return QOpenGLContext::LibGL; }
+  /// xcb's theme without a desktop session ("generic"): widgets get the fonts, style and so
+  /// the layout they have under X, so a window laid out here is the window under Xvfb.
+  QStringList themeNames() const override;
+  QPlatformTheme* createPlatformTheme(const QString& name) const override;
 
  private:
   std::unique_ptr<QPlatformFontDatabase> fonts_;

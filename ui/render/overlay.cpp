@@ -23,8 +23,10 @@ void paintOverlay(QImage& frame, const SceneState& s) {
   }
   if (s.swath.smear_px.empty()) return;
   // Legend of the swath colours: smear in pixels over the accumulation time.
+  const QString label = QStringLiteral("swath smear 0 .. %1 px").arg(s.smear_scale_px);
   const int w = std::max(60, frame.width() / 5), h = std::max(6, line / 2);
-  const QRect bar(frame.width() - w - 12, frame.height() - h - line - 10, w, h);
+  const int right = std::max(w, p.fontMetrics().horizontalAdvance(label));  // the label fits too
+  const QRect bar(frame.width() - right - 12, frame.height() - h - line - 10, w, h);
   QLinearGradient g(bar.topLeft(), bar.topRight());
   for (double u : {0.0, 0.5, 1.0}) {
     const Rgb c = smearColour(u * s.smear_scale_px, s.smear_scale_px);
@@ -32,8 +34,7 @@ void paintOverlay(QImage& frame, const SceneState& s) {
   }
   p.fillRect(bar, g);
   p.setPen(QColor(235, 235, 235));
-  p.drawText(QPoint(bar.left(), bar.bottom() + line),
-             QStringLiteral("swath smear 0 .. %1 px").arg(s.smear_scale_px));
+  p.drawText(QPoint(bar.left(), bar.bottom() + line), label);
 }
 
 }  // namespace vizir::render

@@ -75,6 +75,11 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
         break;
       }
       case LawKind::Optimal: {
+        // 002 §5's program angles are relative to the geocentric orbital frame (§2.1); the
+        // optimum is not defined here about the ellipsoid normal: refused, not ignored.
+        if (spec.vertical == VerticalKind::Geodetic)
+          throw InputError("law optimal takes its start roll and pitch about the geocentric "
+                           "vertical (002 §2.1): vertical 'geodetic' is not supported with it");
         std::optional<double> yaw;
         if (spec.start_yaw_deg) yaw = *spec.start_yaw_deg * kDegToRad;
         rg.law = std::make_shared<OptimalTrackLaw>(env, pitch, roll, yaw, spec.reference_array,

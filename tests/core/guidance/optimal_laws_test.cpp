@@ -10,6 +10,7 @@
 #include "core/guidance/optimal/optimal_program.hpp"
 #include "core/guidance/optimal/optimal_track_law.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/util/errors.hpp"
 
 namespace vizir {
 namespace {
@@ -50,6 +51,21 @@ TEST(OptimalTrackLaw, BeatsAlignmentAlongTheRouteAndKeepsTheLongitudinalResidual
   const GuidanceSample s0 = plan0->sample(opt, 0.0);
   EXPECT_NEAR(s0.angles.pitch_rad * kRadToDeg, 10.0, 1e-6);
   EXPECT_NEAR(s0.angles.roll_rad * kRadToDeg, -30.0, 1e-6);
+}
+
+TEST(OptimalTrackLaw, RefusesTheGeodeticVerticalInsteadOfIgnoringIt) {
+  Mission m = seedMission();
+  ASSERT_EQ(m.routes[0].law, LawKind::Optimal);
+  m.routes[0].vertical = VerticalKind::Geodetic;
+  GuidanceOptions only0;
+  only0.only_route = 0;
+  try {
+    GuidancePlan::compute(m, only0);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertical 'geodetic' is not supported"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(OptimalTrackLaw, LongRouteHasTheOptimalYawAtItsMiddle) {

@@ -148,6 +148,36 @@ struct RouteSpec {
   double convergence_deg = 20.0;
 };
 
+/// The 3D view's camera kinds (ui/render's views): Earth-centred orbit, chase behind the
+/// satellite, through the sensor, free.
+enum class ViewKind { Orbit, Chase, Sensor, Free };
+
+constexpr double kDefaultChaseDistance_m = 2.5e6;  ///< a chase view's default distance_m
+
+/// The optional "view" section (an extension of interfaces.md): the 3D view's camera, saved
+/// with the mission. Defaults are ui/render/view_settings.hpp's ViewSettings (a chase view's
+/// distance kDefaultChaseDistance_m). The free_* vectors are keys of a free view only.
+struct ViewSpec {
+  ViewKind kind = ViewKind::Orbit;
+  double distance_m = 2.2e7;  ///< orbit: eye from the Earth's centre; chase: from the satellite
+  double azimuth_deg = 0.0;
+  double elevation_deg = 20.0;
+  double fov_deg = 40.0;  ///< vertical field of the orbit, chase and free views
+  double sensor_fov_deg = 3.0;
+  double satellite_scale_m = 3e5;  ///< size the satellite model is drawn at
+  Vec3d free_eye_eci_m{3e7, 0.0, 0.0};
+  Vec3d free_centre_eci_m{0.0, 0.0, 0.0};
+  Vec3d free_up_eci{0.0, 0.0, 1.0};
+};
+
+/// The defaults of a view of kind `k`.
+inline ViewSpec defaultViewSpec(ViewKind k) {
+  ViewSpec v;
+  v.kind = k;
+  if (k == ViewKind::Chase) v.distance_m = kDefaultChaseDistance_m;
+  return v;
+}
+
 struct Mission {
   std::string format = "vizir-scenario/1";
   std::string epoch_utc = "2026-03-20T10:00:00Z";
@@ -159,6 +189,7 @@ struct Mission {
   DisturbancesSpec disturbances;
   SimulationSpec simulation;
   std::vector<RouteSpec> routes;
+  std::optional<ViewSpec> view;  ///< absent: the file has no "view" section
 };
 
 }  // namespace vizir

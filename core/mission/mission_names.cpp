@@ -40,6 +40,16 @@ const char* toString(LawKind k) {
   return "?";
 }
 
+const char* toString(ViewKind k) {
+  switch (k) {
+    case ViewKind::Orbit: return "orbit";
+    case ViewKind::Chase: return "chase";
+    case ViewKind::Sensor: return "sensor";
+    case ViewKind::Free: return "free";
+  }
+  return "?";
+}
+
 std::optional<EllipsoidKind> ellipsoidFromString(const std::string& s) {
   for (auto k : {EllipsoidKind::Wgs84, EllipsoidKind::Krasovsky})
     if (s == toString(k)) return k;
@@ -61,6 +71,12 @@ std::optional<RouteKind> routeKindFromString(const std::string& s) {
 
 std::optional<LawKind> lawFromString(const std::string& s) {
   for (auto k : {LawKind::ZeroPitch, LawKind::Alignment, LawKind::Optimal, LawKind::RouteFollowing})
+    if (s == toString(k)) return k;
+  return std::nullopt;
+}
+
+std::optional<ViewKind> viewKindFromString(const std::string& s) {
+  for (auto k : {ViewKind::Orbit, ViewKind::Chase, ViewKind::Sensor, ViewKind::Free})
     if (s == toString(k)) return k;
   return std::nullopt;
 }

@@ -13,11 +13,13 @@ const char* toString(EllipsoidKind k);
 const char* toString(OrbitKind k);
 const char* toString(RouteKind k);
 const char* toString(LawKind k);
+const char* toString(ViewKind k);
 
 std::optional<EllipsoidKind> ellipsoidFromString(const std::string& s);
 std::optional<OrbitKind> orbitKindFromString(const std::string& s);
 std::optional<RouteKind> routeKindFromString(const std::string& s);
 std::optional<LawKind> lawFromString(const std::string& s);
+std::optional<ViewKind> viewKindFromString(const std::string& s);
 
 /// Track routes default to alignment, path-following routes to route_following.
 LawKind defaultLaw(RouteKind k);

@@ -5,7 +5,8 @@
 // that have no default in interfaces.md; in each route `kind`, `start_s` and the geometry of its
 // kind (track: start_roll_deg, start_pitch_deg; orthodromic/curve: points_deg; area:
 // polygon_deg; stereo: target_deg); in `wheels`, `axes`. Everything else takes the defaults of
-// core/mission/mission.hpp, which are those of interfaces.md.
+// core/mission/mission.hpp, which are those of interfaces.md. The optional `view` section (the
+// 3D view's camera, a Vizir extension) defaults to an orbit view; free_* keys are a free view's.
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -365,6 +366,56 @@ void parseRoutes(const Json* v, std::vector<RouteSpec>& routes, Diagnostics& d) 
     parseRoute((*v)[i], childPath("/routes", i), routes[i], d);
 }
 
+// ---- view -------------------------------------------------------------------------------------
+
+const KeyList kFreeViewKeys{"free_eye_eci_m", "free_centre_eci_m", "free_up_eci"};
+
+void parseView(const Json* v, std::optional<ViewSpec>& out, Diagnostics& d) {
+  ObjectReader r(v, "/view", d);
+  if (!r.present()) return;
+  ViewKind kind = ViewKind::Orbit;
+  bool kind_known = true;
+  if (const Json* k = r.get("kind")) {
+    std::string s;
+    kind_known = false;
+    if (readString(*k, r.pathOf("kind"), d, s)) {
+      if (const auto parsed = viewKindFromString(s)) {
+        kind = *parsed;
+        kind_known = true;
+      } else {
+        const std::string guess = closestKey(s, {"orbit", "chase", "sensor", "free"});
+        d.add(r.pathOf("kind"), "unknown view kind \"" + s + "\" (" +
+                                    (guess.empty() ? "" : "did you mean " + guess + "? ") +
+                                    "expected orbit, chase, sensor or free)");
+      }
+    }
+  }
+  ViewSpec spec = defaultViewSpec(kind);
+  r.number("distance_m", spec.distance_m);
+  r.number("azimuth_deg", spec.azimuth_deg);
+  r.number("elevation_deg", spec.elevation_deg);
+  r.number("fov_deg", spec.fov_deg);
+  r.number("sensor_fov_deg", spec.sensor_fov_deg);
+  r.number("satellite_scale_m", spec.satellite_scale_m);
+  if (!kind_known) {  // unknown kind: the free keys are known, not read
+    for (const char* key : kFreeViewKeys) r.get(key);
+    r.finish();
+    out = spec;
+    return;
+  }
+  if (kind == ViewKind::Free) {
+    r.vec3("free_eye_eci_m", spec.free_eye_eci_m);
+    r.vec3("free_centre_eci_m", spec.free_centre_eci_m);
+    r.vec3("free_up_eci", spec.free_up_eci);
+  }
+  out = spec;
+  const std::string kind_name = toString(kind);
+  r.finish([&](const std::string& key) {
+    if (contains(kFreeViewKeys, key)) return "not a key of " + withArticle(kind_name) + " view";
+    return std::string();
+  });
+}
+
 /// Parses `text`, recording every key that appears twice in one object (nlohmann keeps the
 /// last silently, which would hide a typo-level mistake) with its path.
 Json parseRejectingDuplicates(const std::string& text, Diagnostics& d) {
@@ -463,6 +514,7 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
   parseDisturbances(root.get("disturbances"), m.disturbances, d);
   parseSimulation(root.get("simulation"), m.simulation, d);
   parseRoutes(root.get("routes"), m.routes, d);
+  parseView(root.get("view"), m.view, d);
   root.finish();
 }
 

@@ -37,6 +37,11 @@
 //          in [0, 1). stereo: target_deg a valid point, convergence_deg in (0, 90).
 //          Routes are in strictly increasing start_s order and, where both have duration_s, a
 //          route starts no earlier than any earlier route ends (the message names both).
+// view     (optional) distance_m > 0, and for an orbit view (eye at distance_m from the Earth's
+//          centre) > 6378137 m; azimuth_deg finite; elevation_deg in [-90, 90]; fov_deg and
+//          sensor_fov_deg in (0, 170); satellite_scale_m > 0. free: the three vectors finite,
+//          eye != centre, free_up_eci not zero nor parallel to centre - eye (sine of the angle
+//          > 1e-6).
 // Not checked here (needs the orbit geometry): an orthodromic/curve duration_s longer than the
 // route's length allows; that is the route builder's error.
 #include <cmath>
@@ -388,6 +393,38 @@ void checkRoutes(Checker& c, const std::vector<RouteSpec>& routes, size_t n_arra
   }
 }
 
+void checkView(Checker& c, const ViewSpec& v) {
+  const std::string p = "/view";
+  const double earth_m = kEarthRadiusForAltitude_km * 1e3;
+  if (v.kind != ViewKind::Orbit)
+    c.positive(p + "/distance_m", v.distance_m);
+  else if (c.finite(p + "/distance_m", v.distance_m) && !(v.distance_m > earth_m))
+    c.add(p + "/distance_m", "an orbit view's distance from the Earth's centre must exceed the "
+                             "Earth's radius " + numberText(earth_m) + " m, got " +
+                             numberText(v.distance_m) + " (the eye would be inside the Earth)");
+  c.finite(p + "/azimuth_deg", v.azimuth_deg);
+  c.range(p + "/elevation_deg", v.elevation_deg, -90.0, 90.0, "elevation");
+  c.range(p + "/fov_deg", v.fov_deg, 0.0, 170.0, "field of view", true, true);
+  c.range(p + "/sensor_fov_deg", v.sensor_fov_deg, 0.0, 170.0, "field of view", true, true);
+  c.positive(p + "/satellite_scale_m", v.satellite_scale_m);
+  if (v.kind != ViewKind::Free) return;
+  c.finite3(p + "/free_eye_eci_m", v.free_eye_eci_m);
+  c.finite3(p + "/free_centre_eci_m", v.free_centre_eci_m);
+  c.finite3(p + "/free_up_eci", v.free_up_eci);
+  const Eigen::Vector3d eye(v.free_eye_eci_m.data()), centre(v.free_centre_eci_m.data()),
+      up(v.free_up_eci.data());
+  if (!eye.allFinite() || !centre.allFinite() || !up.allFinite()) return;
+  const Eigen::Vector3d look = centre - eye;
+  if (!(look.norm() > 0.0)) {
+    c.add(p + "/free_centre_eci_m", "the centre is the eye: the free view looks nowhere");
+  } else if (!(up.norm() > 0.0)) {
+    c.add(p + "/free_up_eci", "up vector is zero");
+  } else if (!(look.normalized().cross(up.normalized()).norm() > 1e-6)) {
+    c.add(p + "/free_up_eci", "up vector is parallel to the line of sight (free_centre_eci_m - "
+                              "free_eye_eci_m): no up on the screen");
+  }
+}
+
 }  // namespace
 
 void validateInto(const Mission& m, Diagnostics& d) {
@@ -405,6 +442,7 @@ void validateInto(const Mission& m, Diagnostics& d) {
   checkDisturbances(c, m.disturbances, m.spacecraft.inertia_kg_m2);
   checkSimulation(c, m.simulation, m.controller.period_s);
   checkRoutes(c, m.routes, m.camera.arrays.size());
+  if (m.view) checkView(c, *m.view);
 }
 
 }  // namespace vizir::mission_detail

@@ -1,7 +1,8 @@
 // Mission -> canonical scenario text: keys in the order of interfaces.md, every field relevant
 // to the orbit and route kinds written (fields of other kinds are not keys of the file), optional
-// fields only when set, names only when non-empty. nlohmann prints each double with the shortest
-// digits that read back to the same value, so parse -> write is a fixed point.
+// fields and the optional "view" section only when set, names only when non-empty. nlohmann
+// prints each double with the shortest digits that read back to the same value, so parse ->
+// write is a fixed point.
 #include "core/io/atomic_file.hpp"
 #include "core/mission/json_reader.hpp"
 #include "core/mission/mission_json.hpp"
@@ -138,6 +139,23 @@ Json routeJson(const RouteSpec& r) {
   return j;
 }
 
+Json viewJson(const ViewSpec& v) {
+  Json j;
+  j["kind"] = toString(v.kind);
+  j["distance_m"] = v.distance_m;
+  j["azimuth_deg"] = v.azimuth_deg;
+  j["elevation_deg"] = v.elevation_deg;
+  j["fov_deg"] = v.fov_deg;
+  j["sensor_fov_deg"] = v.sensor_fov_deg;
+  j["satellite_scale_m"] = v.satellite_scale_m;
+  if (v.kind == ViewKind::Free) {
+    j["free_eye_eci_m"] = vec(v.free_eye_eci_m);
+    j["free_centre_eci_m"] = vec(v.free_centre_eci_m);
+    j["free_up_eci"] = vec(v.free_up_eci);
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string missionToJson(const Mission& m) {
@@ -162,6 +180,7 @@ std::string missionToJson(const Mission& m) {
   j["simulation"] = s;
   j["routes"] = Json::array();
   for (const auto& r : m.routes) j["routes"].push_back(routeJson(r));
+  if (m.view) j["view"] = viewJson(*m.view);  // only a file that has the section gets it back
   // Invalid UTF-8 in an in-memory name is replaced rather than thrown on.
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

@@ -13,7 +13,7 @@ endfunction()
 
 add_test(NAME cli_check_demo COMMAND ${VIZIR_CLI} check ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
 set_tests_properties(cli_check_demo PROPERTIES PASS_REGULAR_EXPRESSION "^ok\n$" LABELS cli)
-foreach(valid demo everything minimal_sso seed002_fig5)
+foreach(valid demo everything minimal_sso seed002_fig5 view_free)
   add_test(NAME cli_check_valid_${valid}
            COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI}
                    "-DARGS=check;${VIZIR_TEST_DATA}/valid/${valid}.json" -DEXPECT_RC=0
@@ -55,6 +55,11 @@ set(VIZIR_MALFORMED
   "unknown_route_kind|/routes/1/kind: unknown route kind .orthodromik."
   "controller_mixture|/controller: give either k_a_N_m and k_w_N_m_s or bandwidth_hz and damping, not a mixture"
   "duplicate_key|/routes/2/law: duplicate key"
+  "view_unknown_kind|/view/kind: unknown view kind .chace. \\(did you mean chase\\? expected orbit, chase, sensor or free\\)"
+  "view_inside_earth|/view/distance_m: an orbit view's distance from the Earth's centre must exceed the Earth's radius 6378137 m, got 5000000"
+  "view_free_up_parallel|/view/free_up_eci: up vector is parallel to the line of sight"
+  "view_foreign_key|/view/free_eye_eci_m: not a key of a sensor view"
+  "view_fov_170|/view/fov_deg: field of view 170 is outside \\(0, 170\\)"
   "multiple_errors|/camera/focal_length_m: must be > 0.*multiple_errors\\.json: /routes/1/points_deg/0: latitude 91")
 foreach(entry IN LISTS VIZIR_MALFORMED)
   string(FIND "${entry}" "|" bar)

@@ -359,11 +359,24 @@ RC_GTEST_PROP(ScenarioProperty, RandomValidMissionsRoundTrip, ()) {
     r.convergence_deg = *inRange(1.0, 89.0);
     m.routes.push_back(r);
   }
+  if (*rc::gen::arbitrary<bool>()) {
+    ViewSpec v = defaultViewSpec(
+        *rc::gen::element(ViewKind::Orbit, ViewKind::Chase, ViewKind::Sensor, ViewKind::Free));
+    v.distance_m = *inRange(6.4e6, 3e8);
+    v.azimuth_deg = *inRange(-180.0, 180.0);
+    v.elevation_deg = *inRange(-90.0, 90.0);
+    v.fov_deg = *inRange(1.0, 120.0);
+    v.sensor_fov_deg = *inRange(0.05, 60.0);
+    for (size_t k = 0; k < 3; ++k) v.free_eye_eci_m[k] = *inRange(-1e8, 1e8);
+    for (size_t k = 0; k < 3; ++k) v.free_up_eci[k] = *inRange(-1.0, 1.0);
+    m.view = v;
+  }
   RC_PRE(validateMission(m, "rc").empty());  // e.g. two random points may coincide (never, in practice)
   const std::string text = missionToJson(m);
   const Mission back = parseMission(text, "rc.json");
   RC_ASSERT(missionToJson(back) == text);
   RC_ASSERT(back.routes.size() == m.routes.size());
+  RC_ASSERT(bool(back.view) == bool(m.view));
 }
 #endif
 

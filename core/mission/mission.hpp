@@ -170,6 +170,15 @@ struct ViewSpec {
   Vec3d free_up_eci{0.0, 0.0, 1.0};
 };
 
+inline bool operator==(const ViewSpec& a, const ViewSpec& b) {
+  return a.kind == b.kind && a.distance_m == b.distance_m && a.azimuth_deg == b.azimuth_deg &&
+         a.elevation_deg == b.elevation_deg && a.fov_deg == b.fov_deg &&
+         a.sensor_fov_deg == b.sensor_fov_deg && a.satellite_scale_m == b.satellite_scale_m &&
+         a.free_eye_eci_m == b.free_eye_eci_m && a.free_centre_eci_m == b.free_centre_eci_m &&
+         a.free_up_eci == b.free_up_eci;
+}
+inline bool operator!=(const ViewSpec& a, const ViewSpec& b) { return !(a == b); }
+
 /// The defaults of a view of kind `k`.
 inline ViewSpec defaultViewSpec(ViewKind k) {
   ViewSpec v;

@@ -38,7 +38,8 @@
 //          Routes are in strictly increasing start_s order and, where both have duration_s, a
 //          route starts no earlier than any earlier route ends (the message names both).
 // view     (optional) distance_m > 0, and for an orbit view (eye at distance_m from the Earth's
-//          centre) > 6378137 m; azimuth_deg finite; elevation_deg in [-90, 90]; fov_deg and
+//          centre) > 6378137 m; azimuth_deg finite; elevation_deg in [-90, 90], a chase view's
+//          in (-90, 90) (at +-90 it would look along its up, the radius); fov_deg and
 //          sensor_fov_deg in (0, 170); satellite_scale_m > 0. free: the three vectors finite,
 //          eye != centre, free_up_eci not zero nor parallel to centre - eye (sine of the angle
 //          > 1e-6).
@@ -404,6 +405,9 @@ void checkView(Checker& c, const ViewSpec& v) {
                              numberText(v.distance_m) + " (the eye would be inside the Earth)");
   c.finite(p + "/azimuth_deg", v.azimuth_deg);
   c.range(p + "/elevation_deg", v.elevation_deg, -90.0, 90.0, "elevation");
+  if (v.kind == ViewKind::Chase && std::fabs(v.elevation_deg) == 90.0)
+    c.add(p + "/elevation_deg", "a chase view at elevation " + numberText(v.elevation_deg) +
+                                    " looks along its up (the satellite's radius)");
   c.range(p + "/fov_deg", v.fov_deg, 0.0, 170.0, "field of view", true, true);
   c.range(p + "/sensor_fov_deg", v.sensor_fov_deg, 0.0, 170.0, "field of view", true, true);
   c.positive(p + "/satellite_scale_m", v.satellite_scale_m);

@@ -13,7 +13,7 @@ endfunction()
 
 add_test(NAME cli_check_demo COMMAND ${VIZIR_CLI} check ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
 set_tests_properties(cli_check_demo PROPERTIES PASS_REGULAR_EXPRESSION "^ok\n$" LABELS cli)
-foreach(valid demo everything minimal_sso seed002_fig5 view_free)
+foreach(valid demo everything minimal_sso seed002_fig5 demo_chase_view demo_free_view)
   add_test(NAME cli_check_valid_${valid}
            COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI}
                    "-DARGS=check;${VIZIR_TEST_DATA}/valid/${valid}.json" -DEXPECT_RC=0

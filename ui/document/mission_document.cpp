@@ -42,6 +42,11 @@ void MissionDocument::setMissionData(const Mission& m) {
   emit missionChanged();
 }
 
+void MissionDocument::setViewData(const std::optional<ViewSpec>& view) {
+  mission_.view = view;
+  emit viewChanged();
+}
+
 void MissionDocument::setPath(const QString& path) {
   if (path == path_) return;
   path_ = path;

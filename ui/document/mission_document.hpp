@@ -7,6 +7,7 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <optional>
 
 #include "core/mission/mission.hpp"
 
@@ -42,9 +43,13 @@ class MissionDocument : public QObject {
 
   /// For undo commands only: sets the data and emits missionChanged.
   void setMissionData(const Mission& m);
+  /// For undo commands only: sets the mission's "view" section (the 3D view's camera) and
+  /// emits viewChanged, not missionChanged: nothing computed depends on the camera.
+  void setViewData(const std::optional<ViewSpec>& view);
 
  signals:
   void missionChanged();
+  void viewChanged();
   void pathChanged(const QString& path);
   void modifiedChanged(bool modified);
 

@@ -9,6 +9,7 @@
 #include <deque>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "app/cli/command.hpp"
 #include "app/cli/progress_printer.hpp"
@@ -19,6 +20,7 @@
 #include "ui/render/overlay.hpp"
 #include "ui/render/scene_builder.hpp"
 #include "ui/render/scene_renderer.hpp"
+#include "ui/render/view_spec.hpp"
 
 namespace vizir::cli {
 namespace {
@@ -44,6 +46,21 @@ void finishFrame(QImage img, render::SceneState scene, std::string path) {
   fs::rename(tmp, path);
 }
 
+// The mission's view (its "view" section, else the orbit view); --view KIND replaces the kind,
+// with the mission's camera values when it names the mission's kind, the kind's defaults
+// otherwise. A free view needs its camera, so --view free only with a mission's free view.
+render::ViewSettings viewFor(const Mission& mission, const std::optional<std::string>& option) {
+  const render::ViewSettings own = render::viewSettingsOf(mission);
+  if (!option) return own;
+  const auto kind = render::viewKindFromString(*option);
+  if (!kind) throw InputError("--view '" + *option + "': expected orbit, chase, sensor or free");
+  const auto view = render::withKind(own, *kind);
+  if (!view)
+    throw InputError("--view free: the mission has no free view (its \"view\" section of kind "
+                     "free gives the camera: free_eye_eci_m, free_centre_eci_m, free_up_eci)");
+  return *view;
+}
+
 int runRender(const std::vector<std::string>& argv) {
   const Args args(argv, {"from", "to", "fps", "size", "view", "out", "video", "route"}, {"bench"});
   if (args.positional().size() != 1)
@@ -51,10 +68,7 @@ int runRender(const std::vector<std::string>& argv) {
   const Mission mission = loadMission(args.positional()[0]);
   const double fps = args.number("fps", 25.0, 0.01, 240.0);
   const QSize size = parseSize("size", args.value("size").value_or("1280x720"));
-  const std::string view_name = args.value("view").value_or("orbit");
-  const auto view_kind = render::viewKindFromString(view_name);
-  if (!view_kind || *view_kind == render::ViewKind::Free)
-    throw InputError("--view '" + view_name + "': expected orbit, chase or sensor");
+  const render::ViewSettings view = viewFor(mission, args.value("view"));
   const fs::path out_dir = args.require("out");
   const auto video = args.value("video");
   if (video && !haveFfmpeg())
@@ -78,9 +92,6 @@ int runRender(const std::vector<std::string>& argv) {
   if (ec || !fs::is_directory(out_dir))
     throw InputError("--out " + out_dir.string() + ": cannot create the directory");
   const render::SceneBuilder builder(mission, plan, t0, t1);
-  render::ViewSettings view;
-  view.kind = *view_kind;
-  if (view.kind == render::ViewKind::Chase) view.distance_m = 2.5e6;
   render::SceneRenderer renderer(size);
 
   QThreadPool pool;
@@ -125,12 +136,15 @@ int runRender(const std::vector<std::string>& argv) {
 const CommandRegistration kRender{Command{
     "render", "headless frames of the 3D animation (PNG, optional mp4 through ffmpeg)",
     "usage: vizir-cli render SCENARIO --out DIR [--from T0] [--to T1] [--fps F] [--size WxH]\n"
-    "                        [--view orbit|chase|sensor] [--route N] [--video out.mp4] [--bench]\n\n"
+    "                        [--view orbit|chase|sensor|free] [--route N] [--video out.mp4]\n"
+    "                        [--bench]\n\n"
     "Renders the 3D animation (Earth lit by the Sun, orbit, ground track, satellite, line of\n"
     "sight, footprints, swath coloured by smear, routes, overlay) from T0 to T1 (seconds after\n"
     "the epoch; default: the routes' span) at F frames per second (default 25) into\n"
-    "DIR/frame_00000.png ... (default size 1280x720, view orbit). No X server or GPU is needed:\n"
-    "the project's osmesa Qt platform is loaded from <exe>/../plugins/platforms unless\n"
+    "DIR/frame_00000.png ... (default size 1280x720). The camera is the scenario's \"view\"\n"
+    "section (an orbit view when it has none); --view replaces its kind, keeping the scenario's\n"
+    "camera values when the kind is the scenario's own (free: only then). No X server or GPU is\n"
+    "needed: the project's osmesa Qt platform is loaded from <exe>/../plugins/platforms unless\n"
     "QT_QPA_PLATFORM is set. PNG encoding runs on worker threads. --video encodes the frames\n"
     "with ffmpeg (exit 2 when ffmpeg is not installed). --bench prints frames per second.\n",
     runRender}};

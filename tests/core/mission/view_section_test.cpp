@@ -108,7 +108,8 @@ TEST(ViewSection, InMemoryNonFiniteValuesAreRejected) {
 
 TEST(ViewSection, BoundaryValuesAreAccepted) {
   EXPECT_NO_THROW(withView({{"elevation_deg", 90}, {"distance_m", 6378137.5}, {"fov_deg", 169.9}}));
-  EXPECT_NO_THROW(withView({{"kind", "chase"}, {"elevation_deg", -90}, {"distance_m", 1}}));
+  EXPECT_NO_THROW(withView({{"kind", "chase"}, {"elevation_deg", -89.9}, {"distance_m", 1}}));
+  EXPECT_NO_THROW(withView({{"kind", "sensor"}, {"elevation_deg", -90}}));
   // An up vector off the line of sight by 1e-5 rad is still an up.
   EXPECT_NO_THROW(withView({{"kind", "free"}, {"free_up_eci", {-1, 1e-5, 0}}}));
 }

@@ -79,8 +79,10 @@ const CommandRegistration kGuidance{Command{
     "--route N computes route N only. A route that cannot be imaged (out of reach, sight line\n"
     "off the Earth) is reported with its time, exit status 2, and no file is written.\n"
     "--format aem writes the camera attitude q_cam_from_eci as a CCSDS AEM (REF_FRAME_A GCRF,\n"
-    "REF_FRAME_B INSTRUMENT_1 = the camera, A2B, one segment per route); --format oem writes\n"
-    "the orbit at the same times as a CCSDS OEM (GCRF, km, km/s), both with UTC epochs.\n",
+    "REF_FRAME_B INSTRUMENT_1 = the camera, A2B, one segment per route; `vizir-cli replay\n"
+    "--scenario M.json` reads it back as the body through camera.mount_quat_cam_from_body);\n"
+    "--format oem writes the orbit at the same times as a CCSDS OEM (GCRF, km, km/s), both\n"
+    "with UTC epochs.\n",
     runGuidance}};
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include "app/cli/telemetry_input.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/simulation/plan_reference.hpp"
+#include "core/telemetry/attitude_frame.hpp"
 #include "core/telemetry/replay_csv.hpp"
 #include "core/util/errors.hpp"
 
@@ -25,12 +27,18 @@ int runReplay(const std::vector<std::string>& argv) {
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli replay TELEMETRY --out replay.csv (see --help)");
   std::optional<JulianDate2> epoch;
-  if (args.has("scenario")) epoch = missionEpochUtc(loadMission(args.require("scenario")));
+  std::optional<Eigen::Quaterniond> q_cam_from_body;  // the scenario's mount, for INSTRUMENT_1
+  if (args.has("scenario")) {
+    const Mission mission = loadMission(args.require("scenario"));
+    epoch = missionEpochUtc(mission);
+    q_cam_from_body = cameraFromBody(mission.camera);
+  }
   Telemetry tm = readAnyTelemetry(args.positional()[0], epoch);
   if (args.has("attitude")) {
     const Telemetry att = readAnyTelemetry(args.require("attitude"), epoch ? epoch : tm.epoch_utc);
     tm = mergeTelemetry(std::move(tm), att);
   }
+  tm = attitudeToBody(std::move(tm), q_cam_from_body, "give --scenario S (the mission the file belongs to)");
   ReplayOptions options;
   const std::string smooth = args.value("smooth").value_or("auto");
   if (smooth != "auto" && smooth != "none")
@@ -78,7 +86,10 @@ const CommandRegistration kReplay{Command{
     "TELEMETRY is a telemetry CSV (interfaces.md), a CCSDS OEM or a CCSDS AEM (KVN), told apart\n"
     "by the first line; --attitude adds a second file (typically an AEM beside an OEM).\n"
     "--scenario supplies the epoch (t_s counts from it; needed to put relative CSV times on\n"
-    "the calendar). --smooth auto (default): 001's sliding least-squares smoothing with outlier\n"
+    "the calendar) and the camera mount: an AEM's SC_BODY_n attitude is the spacecraft body's,\n"
+    "INSTRUMENT_1 the camera's (what guidance/simulate --format aem write), turned into the\n"
+    "body through camera.mount_quat_cam_from_body, so it needs --scenario; other body frames\n"
+    "(SENSOR_n, STAR_TRACKER_n, ...) are refused. CSV attitudes are the body's. --smooth auto (default): 001's sliding least-squares smoothing with outlier\n"
     "rejection; none: the samples as they are. Then positions are interpolated orbit-aware\n"
     "(two-body + J2 from both neighbouring samples, blended) and attitudes by a C2 spline of\n"
     "MRPs. --step: output step (default: the telemetry period). --max-gap-s: longer gaps are\n"

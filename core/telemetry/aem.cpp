@@ -24,6 +24,7 @@ struct AemMeta {
   bool a2b = true, scalar_first = true, have_qtype = false;
   size_t columns = 4;
   int frames_line = 0;
+  TelemetryAttitudeFrame body;  ///< the body frame's keyword, name and line
 };
 
 std::string g17(double x) {
@@ -43,6 +44,7 @@ void metaKey(const std::string& path, const KvnLine& l, const CcsdsReadOptions& 
       kvnError(path, l.number, l.key + " = " + l.value + ": unsupported frame");
     (l.key == "REF_FRAME_A" ? m.a : m.b) = c;
     m.frames_line = l.number;
+    if (c == FrameClass::Body) m.body = {path, l.key, l.value, l.number};
   }
   if (l.key == "ATTITUDE_DIR") {
     if (v != "A2B" && v != "B2A") kvnError(path, l.number, "ATTITUDE_DIR = " + l.value + ": A2B or B2A expected");
@@ -104,6 +106,7 @@ Telemetry readAem(const std::string& path, const CcsdsReadOptions& options) {
       if (l.text == "META_STOP") {
         checkMeta(path, l.number, meta);
         if (!meta.have_qtype) kvnError(path, l.number, "QUATERNION_TYPE missing in the metadata");
+        tm.attitude_frames.push_back(meta.body);
         st = State::BetweenBlocks;
       } else if (!l.keyValue()) {
         kvnError(path, l.number, "expected KEYWORD = value in the metadata");
@@ -145,6 +148,7 @@ Telemetry readAem(const std::string& path, const CcsdsReadOptions& options) {
     }
     s.has_attitude = true;
     s.q_body_from_eci = q_body_from_ref;  // not normalised here: the cleaning step reports it
+    s.attitude_frame = static_cast<int>(tm.attitude_frames.size()) - 1;  // this segment's
     tm.samples.push_back(s);
   }
   if (st == State::Meta || st == State::Data)

@@ -11,6 +11,7 @@
 #include "core/frames/orbital_frame.hpp"
 #include "core/math/mrp.hpp"
 #include "core/orbit/make_ephemeris.hpp"
+#include "core/telemetry/attitude_frame.hpp"
 #include "core/time/time_scales.hpp"
 #include "core/util/errors.hpp"
 
@@ -56,6 +57,7 @@ const Run* findRun(const std::vector<Run>& rs, double t) {
 }  // namespace
 
 TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions& o) {
+  requireBodyAttitude(tm);  // a camera attitude must have gone through the mount (attitude_frame.hpp)
   TelemetryReplay rp;
   rp.epoch_utc_ = tm.epoch_utc;
   if (rp.epoch_utc_) rp.clock_.emplace(*rp.epoch_utc_);

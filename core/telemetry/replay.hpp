@@ -3,7 +3,8 @@
 // into runs at gaps longer than max_gap_s -> smooth each run (telemetry_smoothing.hpp, with
 // smooth = true) -> interpolate: positions with velocities by the orbit-aware blend
 // (orbit_blend.hpp), positions alone by the C2 cubic spline, attitudes by the MRP spline
-// (attitude_spline.hpp). Immutable once built; at() is const and thread-safe.
+// (attitude_spline.hpp). The attitudes must be the spacecraft body's (attitude_frame.hpp:
+// build() refuses a camera or other frame's). Immutable once built; at() is const and thread-safe.
 // Each sample also carries what a view of the replay needs: the orbital frame of 002 §2.1.4 by
 // TRIAD from the replayed r, v (core/frames/orbital_frame.hpp, as 001 derives it from GNSS), and,
 // when the telemetry has an epoch, the Sun (core/earth/sun.hpp, geocentric: its parallax from

@@ -1,6 +1,9 @@
 // Telemetry as read from a file (interfaces.md "Telemetry files"): samples of the position block
 // (r, v in ECI = GCRF) and/or the attitude block (q_body_from_eci), at seconds from an epoch.
 // Plain data; the readers fill it, replay.hpp processes it.
+// The attitude is of the spacecraft body unless the sample names a file frame (an AEM's
+// REF_FRAME_A/B body frame: SC_BODY_n, INSTRUMENT_n, ...): then q_body_from_eci is of THAT frame
+// until attitude_frame.hpp's attitudeToBody() turns it into the spacecraft body's.
 #pragma once
 
 #include <optional>
@@ -22,15 +25,27 @@ struct TelemetrySample {
   Eigen::Vector3d v_eci_m_s = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_body_from_eci = Eigen::Quaterniond::Identity();
   double panel_angle_deg = 0.0;
+  /// Index into Telemetry::attitude_frames of the frame q_body_from_eci is of; -1: the body.
+  int attitude_frame = -1;
+};
+
+/// A body frame named by a file, for the conversion and its messages.
+struct TelemetryAttitudeFrame {
+  std::string file;     ///< the file that names it
+  std::string keyword;  ///< REF_FRAME_A or REF_FRAME_B
+  std::string name;     ///< as written, e.g. SC_BODY_1, INSTRUMENT_1
+  int line = 0;         ///< the keyword's line
 };
 
 struct Telemetry {
   std::string source;                     ///< file name(s), for messages
   std::optional<JulianDate2> epoch_utc;   ///< absent: relative times and no scenario
   std::vector<TelemetrySample> samples;   ///< in file order (not yet sorted or checked)
+  std::vector<TelemetryAttitudeFrame> attitude_frames;  ///< those the samples refer to
 };
 
-/// Both telemetries on one epoch (a's, else b's), samples concatenated (b shifted onto it).
+/// Both telemetries on one epoch (a's, else b's), samples concatenated (b shifted onto it),
+/// b's attitude frames appended.
 Telemetry mergeTelemetry(Telemetry a, const Telemetry& b);
 
 }  // namespace vizir

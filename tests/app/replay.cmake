@@ -37,7 +37,7 @@ set_tests_properties(cli_replay_demo_tm PROPERTIES FIXTURES_REQUIRED demo_tm)
 vizir_cli_expect(cli_synth_bad_gaps 2 "--gaps: '9:3' is not FROM_S:TO_S" synth-telemetry ${VIZIR_DEMO}
                  --gaps 9:3 --out ${VIZIR_TM_OUT}/never.csv)
 
-# guidance --format aem|oem, read back by replay.
+# guidance --format aem|oem, read back by replay (the AEM is the camera's: --scenario for the mount).
 add_test(NAME cli_guidance_aem COMMAND ${VIZIR_CLI} guidance ${VIZIR_DEMO} --format aem --step 1
          --out ${VIZIR_TM_OUT}/demo.aem)
 set_tests_properties(cli_guidance_aem PROPERTIES LABELS cli FIXTURES_SETUP demo_aem)
@@ -45,7 +45,8 @@ add_test(NAME cli_guidance_oem COMMAND ${VIZIR_CLI} guidance ${VIZIR_DEMO} --for
          --out ${VIZIR_TM_OUT}/demo.oem)
 set_tests_properties(cli_guidance_oem PROPERTIES LABELS cli FIXTURES_SETUP demo_aem)
 vizir_cli_expect(cli_replay_guidance_ccsds 0 "attitude: [0-9]+ samples, period 1 s, [0-9] run" replay
-                 ${VIZIR_TM_OUT}/demo.oem --attitude ${VIZIR_TM_OUT}/demo.aem --out ${VIZIR_TM_OUT}/demo_ccsds_replay.csv)
+                 ${VIZIR_TM_OUT}/demo.oem --attitude ${VIZIR_TM_OUT}/demo.aem --scenario ${VIZIR_DEMO}
+                 --out ${VIZIR_TM_OUT}/demo_ccsds_replay.csv)
 set_tests_properties(cli_replay_guidance_ccsds PROPERTIES FIXTURES_REQUIRED demo_aem)
 vizir_cli_expect(cli_guidance_bad_format 2 "--format: expected csv, aem or oem" guidance ${VIZIR_DEMO}
                  --format xml --out ${VIZIR_TM_OUT}/never.csv)

@@ -66,7 +66,8 @@ add_test(NAME cli_simulate_oem COMMAND ${VIZIR_CLI} simulate ${VIZIR_DEMO} --rou
          --out ${VIZIR_SIM_WORK}/sim.oem)
 set_tests_properties(cli_simulate_oem PROPERTIES LABELS cli FIXTURES_SETUP sim_ccsds)
 vizir_cli_expect(cli_replay_sim_ccsds 0 "position: [0-9]+ samples, period 1 s.*attitude: [0-9]+ samples, period 1 s, 1 run"
-                 replay ${VIZIR_SIM_WORK}/sim.oem --attitude ${VIZIR_SIM_WORK}/sim.aem --out ${VIZIR_SIM_WORK}/sim_ccsds_replay.csv)
+                 replay ${VIZIR_SIM_WORK}/sim.oem --attitude ${VIZIR_SIM_WORK}/sim.aem --scenario ${VIZIR_DEMO}
+                 --out ${VIZIR_SIM_WORK}/sim_ccsds_replay.csv)
 set_tests_properties(cli_replay_sim_ccsds PROPERTIES FIXTURES_REQUIRED sim_ccsds)
 vizir_cli_expect(cli_simulate_bad_format 2 "--format: expected csv, aem or oem, got 'xml'" simulate ${VIZIR_DEMO}
                  --format xml --out ${VIZIR_SIM_WORK}/never.csv)

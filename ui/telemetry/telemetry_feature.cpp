@@ -6,7 +6,9 @@
 #include <QLabel>
 #include <QMenu>
 
+#include "core/simulation/plan_reference.hpp"
 #include "core/time/time_scales.hpp"
+#include "ui/document/mission_document.hpp"
 #include "ui/main_window/main_window.hpp"
 #include "ui/telemetry/telemetry_dock.hpp"
 #include "ui/telemetry/telemetry_session.hpp"
@@ -53,7 +55,10 @@ void TelemetryFeature::open() {
   if (!path.isEmpty()) openFile(path);
 }
 
-void TelemetryFeature::openFile(const QString& path) { session_->load(path, window_->computation()->result()); }
+void TelemetryFeature::openFile(const QString& path) {
+  // Before the first computation the open mission's mount turns a camera attitude into the body's.
+  session_->load(path, window_->computation()->result(), cameraFromBody(window_->document()->mission().camera));
+}
 
 void TelemetryFeature::updateClock(double t_s) {
   if (!session_->isLoaded() || !session_->replay()->epochUtc()) return;

@@ -1,8 +1,9 @@
 // A loaded telemetry file in the GUI: load() reads it (CSV, OEM, AEM; the mission's epoch for
-// relative times) and builds the TelemetryReplay on a worker thread, then computes the
+// relative times, its camera mount for an AEM's INSTRUMENT_1 = camera attitude) and builds the TelemetryReplay on a worker thread, then computes the
 // discrepancies against the current computation's guidance (every route with a plan) there too,
 // and publishes everything at once on the GUI thread (loaded() or failed()). setResult()
-// recomputes the discrepancies for a new computation. Immutable results behind shared pointers.
+// recomputes the discrepancies for a new computation (and the replay, when a camera attitude
+// meets another mount). Immutable results behind shared pointers.
 #pragma once
 
 #include <QObject>
@@ -10,6 +11,7 @@
 #include <QStringList>
 #include <QThread>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "ui/telemetry/telemetry_view_state.hpp"
@@ -25,7 +27,10 @@ class TelemetrySession : public QObject {
   ~TelemetrySession() override;
 
   /// Starts reading `path` against `result` (may be null: no discrepancies, relative times only).
-  void load(const QString& path, ComputeResultPtr result);
+  /// An AEM's camera attitude (INSTRUMENT_1) becomes the body's through the mount of `result`'s
+  /// mission, or without a result `mount_without_result` (the open mission's); neither: refused.
+  void load(const QString& path, ComputeResultPtr result,
+            std::optional<Eigen::Quaterniond> mount_without_result = std::nullopt);
   /// A new computation: the discrepancies are recomputed (off the GUI thread).
   void setResult(ComputeResultPtr result);
 
@@ -47,6 +52,10 @@ class TelemetrySession : public QObject {
   QString path_;
   ComputeResultPtr result_;
   std::shared_ptr<const TelemetryReplay> replay_;
+  /// The file as read when its attitude is the camera's (AEM INSTRUMENT_1), and the mount the
+  /// replay turned it into the body with: a mission with another mount rebuilds the replay.
+  std::shared_ptr<const Telemetry> camera_telemetry_;
+  std::optional<Eigen::Quaterniond> replay_mount_;
   std::shared_ptr<const std::vector<Discrepancy>> discrepancies_;
   QPointer<QThread> worker_;
   bool busy_ = false;

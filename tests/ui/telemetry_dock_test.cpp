@@ -1,7 +1,8 @@
 // File > Open Telemetry on the demo mission: telemetry synthesised from the computed guidance
 // (route 0, no noise) gives a curve near zero in the Telemetry dock; the same telemetry with a
 // known 60" attitude bias about body X shows 60"; a bad file is reported through the prompts;
-// the status bar clock shows the telemetry's UTC; stateAt() carries the replayed state.
+// the status bar clock shows the telemetry's UTC; stateAt() carries the replayed state; an AEM of
+// the camera (INSTRUMENT_1) goes through the mission's mount, and again through a new one.
 #include <QDockWidget>
 #include <QLabel>
 #include <QLineSeries>
@@ -10,8 +11,10 @@
 #include <QtTest>
 #include <cmath>
 
+#include "core/io/csv_writer.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
+#include "core/telemetry/aem.hpp"
 #include "core/telemetry/synthesizer.hpp"
 #include "core/telemetry/telemetry_csv.hpp"
 #include "tests/ui/ui_test_support.hpp"
@@ -21,6 +24,7 @@
 #include "ui/telemetry/telemetry_session.hpp"
 #include "ui/timeline/time_source.hpp"
 #include "ui/worker/compute_controller.hpp"
+#include "ui/worker/mission_computation.hpp"
 
 using namespace vizir;
 using namespace vizir::ui;
@@ -122,6 +126,44 @@ class TelemetryDockTest : public QObject {
     QVERIFY(!log_.errorLines.isEmpty());
     // The previous telemetry stays.
     QVERIFY(w_->telemetry()->session()->path().endsWith(QStringLiteral("biased_tm.csv")));
+  }
+
+  void cameraAemGoesThroughTheMount() {
+    // Route 0 of a mission whose camera is mounted 10 deg about X, as `guidance --format aem`.
+    const ComputeResultPtr mounted =
+        computeMission(loadMission(VIZIR_SOURCE_DIR "/tests/data/valid/mounted_camera.json"));
+    const RouteOutcome& route = mounted->routes[0];
+    std::vector<AemAttitude> att;
+    for (double t : outputTimes(route.t0_s, route.t1_s, 1.0))
+      att.push_back({t, route.plan->sample(*route.guidance, t).q_cam_from_eci});
+    const QString path = tmp_.filePath("camera.aem");
+    const auto epoch = utcToJulianDate(*parseUtcIso8601(mounted->mission.epoch_utc));
+    test::writeText(path, QByteArray::fromStdString(aemText({att}, *epoch, "VIZIR", "INSTRUMENT_1", "camera")));
+    auto maxAngle = [](const TelemetrySession& s) {
+      double worst = 0.0;
+      for (const Discrepancy& d : s.discrepancies())
+        if (d.has_attitude) worst = std::max(worst, d.attitude_angle_rad);
+      return worst * 180.0 / M_PI * 3600.0;
+    };
+    TelemetrySession session;
+    QSignalSpy loaded(&session, &TelemetrySession::loaded), failed(&session, &TelemetrySession::failed);
+    session.load(path, nullptr);  // no mission: the camera cannot become the body
+    QVERIFY(failed.wait(60000));
+    const QString why = failed.last().at(1).toStringList().join(QLatin1Char(' '));
+    QVERIFY2(why.contains(QStringLiteral("camera.aem:11: REF_FRAME_B = INSTRUMENT_1 is the camera")), qPrintable(why));
+    session.load(path, mounted);
+    QVERIFY(loaded.wait(60000));
+    const double through_mount = maxAngle(session);
+    // The demo mission: the same route 0, the camera on the body axes. The replay is rebuilt:
+    // the file's camera attitude is now the body's, and it still matches the plan.
+    session.setResult(w_->computation()->result());
+    QVERIFY(loaded.wait(60000));
+    const double new_mount = maxAngle(session);
+    qInfo("camera AEM vs plan: %.3g arcsec through the 10 deg mount, %.3g arcsec after a new mount",
+          through_mount, new_mount);
+    QVERIFY(!session.discrepancies().empty());
+    QVERIFY(through_mount < 0.5);
+    QVERIFY(new_mount < 0.5);
   }
 
   void cleanupTestCase() { w_.reset(); }

@@ -5,6 +5,11 @@ if(TARGET vizir_render)
            COMMAND ${CMAKE_COMMAND} -DVIZIR_CLI=${VIZIR_CLI} -DMISSION=${VIZIR_DEMO}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_frames -P
                    ${CMAKE_CURRENT_LIST_DIR}/render_frames.cmake)
+  add_test(NAME cli.render.reproducible
+           COMMAND ${CMAKE_COMMAND} -DVIZIR_CLI=${VIZIR_CLI} -DMISSION=${VIZIR_DEMO}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_repeat -P
+                   ${CMAKE_CURRENT_LIST_DIR}/render_repeat.cmake)
+  set_tests_properties(cli.render.reproducible PROPERTIES LABELS render TIMEOUT 120)
   add_test(NAME cli.render.bad_size
            COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI} -DEXPECT_RC=2
                    "-DEXPECT_STDERR=--size '12x7': expected WxH"

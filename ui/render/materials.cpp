@@ -124,8 +124,10 @@ EarthMaterial makeEarthMaterial(const QString& day_path, const QString& night_pa
                                 Qt3DCore::QNode* parent) {
   EarthMaterial m;
   m.material = materialFromShaders(kEarthVs, kEarthFs, parent);
-  m.material->addParameter(new QParameter("dayTexture", texture(day_path, m.material)));
-  m.material->addParameter(new QParameter("nightTexture", texture(night_path, m.material)));
+  m.day = texture(day_path, m.material);
+  m.night = texture(night_path, m.material);
+  m.material->addParameter(new QParameter("dayTexture", m.day));
+  m.material->addParameter(new QParameter("nightTexture", m.night));
   m.sun_ecef = new QParameter("sunEcef", QVector3D(1, 0, 0));
   m.material->addParameter(m.sun_ecef);
   return m;

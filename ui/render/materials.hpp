@@ -14,6 +14,7 @@ namespace vizir::render {
 struct EarthMaterial {
   Qt3DRender::QMaterial* material = nullptr;
   Qt3DRender::QParameter* sun_ecef = nullptr;  ///< unit vector, ECEF axes
+  Qt3DRender::QAbstractTexture *day = nullptr, *night = nullptr;  ///< loaded asynchronously
 };
 
 /// `day_path`, `night_path`: equirectangular images, longitude -180 at the left edge.

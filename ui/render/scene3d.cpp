@@ -1,5 +1,7 @@
 #include "ui/render/scene3d.hpp"
 
+#include <Qt3DRender/QAbstractTexture>
+
 #include <QMatrix4x4>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QCuboidMesh>
@@ -96,6 +98,15 @@ Scene3D::Scene3D(Qt3DCore::QEntity* root, const SceneTextures& textures) : root_
   sat_lines_->add({0, 0, 0}, {0.6f, 0.6f, 0.6f});
   sat_lines_->add({0, -1.0f, 0}, {0.6f, 0.6f, 0.6f});
   sat_lines_->upload();
+}
+
+bool Scene3D::texturesSettled() const {
+  for (const Qt3DRender::QAbstractTexture* t : {earth_material_.day, earth_material_.night}) {
+    const auto st = t->status();
+    if (st != Qt3DRender::QAbstractTexture::Ready && st != Qt3DRender::QAbstractTexture::Error)
+      return false;
+  }
+  return true;
 }
 
 void Scene3D::update(const SceneState& s, const ViewSettings& view, double aspect,

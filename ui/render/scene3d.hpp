@@ -29,6 +29,9 @@ class Scene3D {
  public:
   Scene3D(Qt3DCore::QEntity* root, const SceneTextures& textures = {});
   /// Places everything for `s` and points `camera` as `view` says (aspect = width / height).
+  /// The Earth's images are uploaded (or failed to load): frames from now on are complete.
+  bool texturesSettled() const;
+
   void update(const SceneState& s, const ViewSettings& view, double aspect,
               Qt3DRender::QCamera* camera);
 

@@ -1,5 +1,6 @@
 #include "ui/render/scene_renderer.hpp"
 
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -141,18 +142,26 @@ void SceneRenderer::pump() {  // frames until the capture completed (its slot cl
 }
 
 QImage SceneRenderer::render(const SceneState& scene, const ViewSettings& view) {
-  // The first frames upload the textures (loaded asynchronously): render until two agree.
-  const int passes = d_->warmed ? 1 : 3;
+  // The Earth's images load asynchronously: the first frames are rendered until they are
+  // uploaded, then once more (a frame drawn with them), so every frame returned is complete
+  // whatever the machine's load (at most 30 s of waiting).
   QImage out;
-  for (int i = 0; i < passes; ++i) {
+  auto once = [&] {
     QEventLoop loop;
     renderAsync(scene, view, [&](QImage img) {
       out = std::move(img);
       loop.quit();
     });
     loop.exec();
+  };
+  once();
+  if (!d_->warmed) {
+    QElapsedTimer clock;
+    clock.start();
+    while (!d_->scene->texturesSettled() && clock.elapsed() < 30000) once();
+    once();
+    d_->warmed = true;
   }
-  d_->warmed = true;
   return out;
 }
 

@@ -1,0 +1,22 @@
+# cmake -DVIZIR_CLI=... -DMISSION=... -DWORK=... -P render_repeat.cmake
+# `vizir-cli render` is reproducible: the same command twice writes byte-identical frames (the
+# renderer waits for the Earth's images before its first frame, whatever the machine's load).
+# Included by tests/app/CMakeLists.txt it defines nothing.
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  return()
+endif()
+file(REMOVE_RECURSE ${WORK})
+foreach(run a b)
+  execute_process(COMMAND ${VIZIR_CLI} render ${MISSION} --from 565 --to 565.1 --fps 10
+                          --size 200x120 --out ${WORK}/${run} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "render exited ${rc}: ${err}")
+  endif()
+endforeach()
+foreach(frame frame_00000.png frame_00001.png)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/a/${frame} ${WORK}/b/${frame}
+                  RESULT_VARIABLE differ)
+  if(NOT differ EQUAL 0)
+    message(FATAL_ERROR "${frame} differs between two identical runs")
+  endif()
+endforeach()

@@ -11,9 +11,9 @@
 //   w = 4 / (1 + s2)^2 [(1 - s2) sigma' - 2 sigma x sigma' + 2 sigma <sigma', sigma>].
 // sigma = e tan(theta / 4): |sigma| <= 1 for |theta| <= pi; the shadow set -sigma / s2 describes
 // the same attitude (the other sign of q) and is used when |sigma| > 1.
-// NOTE: the same parameters as core/math/mrp.hpp (001 eqs 2-3), written for q_body_from_ref
-// (the telemetry's convention) where mrp.hpp takes 001's Lambda = q_ref_from_body. Kept in
-// their own namespace until the two are unified.
+// The same parameters as core/math/mrp.hpp (001 eqs 2-3), for callers holding q_body_from_ref
+// (the telemetry) where mrp.hpp takes 001's Lambda = q_ref_from_body: these functions adapt the
+// convention and call mrp.hpp's, where the formulas are written once.
 #pragma once
 
 #include <Eigen/Core>

@@ -20,10 +20,14 @@ echo "No display: running the demo mission headless into $out/"
 "$cli" represent "$mission" --interval-s 20 --out "$out/fit.json"
 "$cli" imv-map resources/missions/seed002_fig5.json --law optimal --grid-deg 70 --step-deg 2 \
   --out "$out/imv_map.csv"
-if [ -x "$gui" ]; then
-  "$cli" render "$mission" --from 560 --to 562 --fps 2 --size 1280x720 --view orbit --out "$out/frames"
-  QT_QPA_PLATFORM=offscreen "$gui" "$mission" --screenshot "$out/main_window.png" --at-time 730 \
-    --size 1280x800
+"$cli" synth-telemetry "$mission" --out "$out/telemetry.csv" --noise-attitude-arcsec 60 --gaps 600:610
+"$cli" replay "$out/telemetry.csv" --scenario "$mission" --out "$out/replay.csv"
+if [ -x "$gui" ]; then  # no display: vizir and the render command use the osmesa platform
+  "$cli" render "$mission" --from 560 --to 570 --fps 5 --size 1280x720 --view orbit \
+    --out "$out/frames" --video "$out/frames.mp4"
+  "$gui" "$mission" --screenshot "$out/main_window.png" --at-time 730 --size 1280x800
+  "$gui" "$mission" --telemetry "$out/telemetry.csv" --at-time 565 --size 1600x900 --show-3d \
+    --screenshot "$out/main_window_3d.png" --screenshot-3d "$out/telemetry_beside_simulation.png"
 fi
 echo "Demo outputs:"
 for f in "$out"/*; do echo "  $f"; done

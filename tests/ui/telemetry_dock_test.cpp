@@ -36,7 +36,8 @@ class TelemetryDockTest : public QObject {
   std::unique_ptr<MainWindow> w_;
 
   /// Route 0's guidance in body axes, rotated by `bias` (body_tm from body_plan), every 1 s.
-  QString writeTelemetry(const QString& name, const Eigen::Quaterniond& bias) {
+  QString writeTelemetry(const QString& name, const Eigen::Quaterniond& bias,
+                         std::vector<std::pair<double, double>> gaps_s = {}) {
     const ComputeResultPtr r = w_->computation()->result();
     const RouteOutcome& route = r->routes[0];
     const Eigen::Quaterniond mount = cameraFromBody(r->mission.camera);
@@ -44,6 +45,7 @@ class TelemetryDockTest : public QObject {
     o.t0_s = route.t0_s;
     o.t1_s = route.t1_s;
     o.noise_position_m = o.noise_velocity_m_s = o.noise_attitude_arcsec = 0.0;
+    o.gaps_s = std::move(gaps_s);
     auto truth = [&](double t) {
       const GuidanceSample g = route.plan->sample(*route.guidance, t);
       return TruthSample{std::make_pair(g.eci.r_m, g.eci.v_m_s), bias * mount.conjugate() * g.q_cam_from_eci};
@@ -61,9 +63,9 @@ class TelemetryDockTest : public QObject {
     return spy.wait(60000);
   }
 
-  static std::pair<double, double> range(const QLineSeries* s) {
+  static std::pair<double, double> range(const QList<QPointF>& points) {
     double lo = 1e300, hi = -1e300;
-    for (const QPointF& p : s->points()) {
+    for (const QPointF& p : points) {
       lo = std::min(lo, p.y());
       hi = std::max(hi, p.y());
     }
@@ -86,10 +88,10 @@ class TelemetryDockTest : public QObject {
   void noiseFreeTelemetryIsNearZero() {
     QVERIFY(load(writeTelemetry("plan_tm.csv", Eigen::Quaterniond::Identity())));
     const TelemetryDockWidget* dock = w_->telemetry()->dockWidget();
-    QVERIFY(dock->attitudeSeries()->count() > 100);
-    const auto att = range(dock->attitudeSeries());
-    const auto pos = range(dock->positionSeries());
-    const auto rate = range(dock->rateSeries());
+    QVERIFY(dock->attitudePoints().size() > 100);
+    const auto att = range(dock->attitudePoints());
+    const auto pos = range(dock->positionPoints());
+    const auto rate = range(dock->ratePoints());
     qInfo("noise-free telemetry vs plan: attitude %.3g .. %.3g arcsec, rate <= %.3g deg/s, position <= %.3g m",
           att.first, att.second, rate.second, pos.second);
     QVERIFY(att.second < 0.5);
@@ -109,7 +111,7 @@ class TelemetryDockTest : public QObject {
     const double bias_arcsec = 60.0;
     const Eigen::Quaterniond bias(Eigen::AngleAxisd(bias_arcsec * M_PI / (180.0 * 3600.0), Eigen::Vector3d::UnitX()));
     QVERIFY(load(writeTelemetry("biased_tm.csv", bias)));
-    const auto att = range(w_->telemetry()->dockWidget()->attitudeSeries());
+    const auto att = range(w_->telemetry()->dockWidget()->attitudePoints());
     qInfo("telemetry with a 60\" bias vs plan: attitude %.4f .. %.4f arcsec", att.first, att.second);
     QVERIFY(std::abs(att.first - bias_arcsec) < 0.5);
     QVERIFY(std::abs(att.second - bias_arcsec) < 0.5);
@@ -164,6 +166,15 @@ class TelemetryDockTest : public QObject {
     QVERIFY(!session.discrepancies().empty());
     QVERIFY(through_mount < 0.5);
     QVERIFY(new_mount < 0.5);
+  }
+
+  void aGapBreaksTheCurves() {
+    const double t0 = w_->computation()->result()->routes[0].t0_s;
+    QVERIFY(load(writeTelemetry("gap_tm.csv", Eigen::Quaterniond::Identity(), {{t0 + 30.0, t0 + 45.0}})));
+    const TelemetryDockWidget* dock = w_->telemetry()->dockWidget();
+    for (int k = 0; k < 3; ++k) QCOMPARE(dock->runCount(k), 2);  // before and after the gap
+    for (const QPointF& p : dock->attitudePoints())  // nothing drawn inside the gap
+      QVERIFY2(p.x() < t0 + 30.5 || p.x() > t0 + 44.5, qPrintable(QString::number(p.x())));
   }
 
   void cleanupTestCase() { w_.reset(); }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <QWidget>
+#include <vector>
 
 class QLabel;
 class QLineSeries;
@@ -20,10 +21,13 @@ class TelemetryDockWidget : public QWidget {
  public:
   explicit TelemetryDockWidget(TelemetrySession* session, QWidget* parent = nullptr);
 
-  /// The curves, for tests: attitude (arcsec), rate (deg/s), position (m) against t_s.
-  QLineSeries* attitudeSeries() const { return curves_[0]; }
-  QLineSeries* rateSeries() const { return curves_[1]; }
-  QLineSeries* positionSeries() const { return curves_[2]; }
+  /// The plotted points, for tests: attitude (arcsec), rate (deg/s), position (m) against t_s,
+  /// every run together.
+  QList<QPointF> attitudePoints() const { return points(0); }
+  QList<QPointF> ratePoints() const { return points(1); }
+  QList<QPointF> positionPoints() const { return points(2); }
+  /// How many separate lines curve k is drawn as (a stretch without the figure breaks it).
+  int runCount(int k) const { return static_cast<int>(runs_[k].size()); }
 
  public slots:
   void setTime(double t_s);
@@ -33,7 +37,9 @@ class TelemetryDockWidget : public QWidget {
  private:
   TelemetrySession* session_;
   QLabel* header_;
-  QLineSeries* curves_[3] = {};
+  QList<QPointF> points(int k) const;
+
+  std::vector<QLineSeries*> runs_[3];  ///< one series a run of samples that have the figure
   QLineSeries* markers_[3] = {};
   QChartView* views_[3] = {};
   double t_s_ = 0.0;

@@ -18,26 +18,15 @@
 #include "core/telemetry/replay.hpp"
 #include "core/time/time_scales.hpp"
 #include "core/util/errors.hpp"
+#include "tests/core/telemetry/telemetry_test_support.hpp"
 
 namespace vizir {
 namespace {
 
 std::string source(const std::string& rel) { return std::string(VIZIR_SOURCE_DIR) + "/" + rel; }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-std::string tempFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test::errorOf;
+using test::tempFile;
 
 double angleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return a.normalized().angularDistance(b.normalized());

@@ -12,26 +12,15 @@
 #include "core/telemetry/telemetry_csv.hpp"
 #include "core/time/time_scales.hpp"
 #include "core/util/errors.hpp"
+#include "tests/core/telemetry/telemetry_test_support.hpp"
 
 namespace vizir {
 namespace {
 
 std::string data(const std::string& name) { return std::string(VIZIR_SOURCE_DIR) + "/tests/data/ccsds/" + name; }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-std::string tempFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test::errorOf;
+using test::tempFile;
 
 TEST(CcsdsOem, IssFileLoadsWithItsEpochsAndStates) {
   const Telemetry tm = readOem(data("ISS.resampled.truncated.txt"));

@@ -13,6 +13,48 @@ double median(std::vector<double> v) {
   return v[mid];
 }
 
+/// Model misfit (bias) of a fit, seen in its residuals: those of a fit that explains its
+/// samples are white; those of a polynomial that cannot follow the motion (a slew's kink) are
+/// smooth, so the mean product of consecutive normalised residuals estimates the squared bias
+/// whatever the noise sigma's accuracy. Tested over the whole segment and over every window of
+/// `bias_window` pairs (a misfit at one end is diluted in the whole). Two adjacent rejected
+/// samples are a misfit too: an outlier stands alone, a misfit rejects runs of good samples
+/// and then passes the other tests on the rest (seen at a slew's start, 1 Hz, noise-free).
+bool misfit(const std::vector<double>& t, const Eigen::MatrixXd& y, const std::vector<char>& use,
+            const SlidingSegment& seg, const Eigen::VectorXd& sigma, const SlidingOptions& o) {
+  const size_t n = t.size();
+  std::vector<double> prod;  // r_k . r_k+1 / m over consecutive used samples
+  Eigen::VectorXd prev;
+  bool have_prev = false;
+  for (size_t i = 0; i < n; ++i) {
+    if (!use[i]) {
+      if (i + 1 < n && !use[i + 1]) return true;
+      continue;
+    }
+    const Eigen::VectorXd r =
+        (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
+    if (have_prev) prod.push_back(r.dot(prev) / double(r.size()));
+    prev = r;
+    have_prev = true;
+  }
+  if (prod.empty()) return false;
+  const double m = double(y.cols()), pairs = double(prod.size());
+  double sum = 0.0;
+  for (double p : prod) sum += p;
+  // White residuals: mean 0, standard deviation 1 / sqrt(m pairs); the limits sit >= 5 of them.
+  if (sum / pairs > std::max(o.bias_tolerance * o.bias_tolerance, 5.0 / std::sqrt(m * pairs))) return true;
+  const size_t w = static_cast<size_t>(o.bias_window);
+  if (prod.size() < w) return false;
+  const double local = std::max(o.local_bias_tolerance * o.local_bias_tolerance, 5.0 / std::sqrt(m * double(w)));
+  double win = 0.0;
+  for (size_t k = 0; k < prod.size(); ++k) {
+    win += prod[k];
+    if (k >= w) win -= prod[k - w];
+    if (k + 1 >= w && win / double(w) > local) return true;
+  }
+  return false;
+}
+
 /// Fits [b, e) with robust rejection; marks rejected samples in `outlier`.
 SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, size_t b,
                       const Eigen::VectorXd& sigma, const SlidingOptions& o,
@@ -46,7 +88,7 @@ SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, 
     if (worst_i == n || worst <= o.outlier_threshold || used <= static_cast<size_t>(o.degree) + 2) break;
     use[worst_i] = 0;
   }
-  seg.smoothed = seg.rms_normalised <= o.fit_tolerance;
+  seg.smoothed = seg.rms_normalised <= o.fit_tolerance && !misfit(t, y, use, seg, sigma, o);
   if (seg.smoothed)
     for (size_t i = 0; i < n; ++i)
       if (!use[i]) outlier[b + i] = 1;

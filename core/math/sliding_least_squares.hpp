@@ -3,13 +3,19 @@
 // 7 samples, each fitted by least squares; 7th-order polynomials on routes).
 //
 // Our segment choice (001 says "algorithmically assigned" and no more): segments start at the
-// nominal span; a segment whose fit does not explain its samples down to the noise (normalised
-// residual RMS above `fit_tolerance`) is halved, down to `minPoints()`, so that a slew's
-// acceleration switch gets its own short segments. A segment that cannot be fitted even at the
+// nominal span; a segment whose fit does not explain its samples down to the noise is halved,
+// down to `minPoints()`, so that a slew's acceleration switch gets its own short segments. Not
+// explaining: normalised residual RMS above `fit_tolerance`, or a model misfit (bias) seen as
+// correlation of consecutive residuals, over the segment above `bias_tolerance` or over any
+// `bias_window` above `local_bias_tolerance`, or two adjacent samples rejected. (The RMS test
+// alone let 120 s fits across a slew's end through with a bias of ~1 sigma, locally ~10 sigma,
+// whose misfit samples were then rejected as outliers.) A segment that cannot be fitted even at the
 // minimum length (sparse samples: an orbit sampled hourly) is kept unsmoothed (its raw samples).
 // Robust rejection inside each fit: a sample whose normalised residual norm exceeds
 // `outlier_threshold` (residuals divided by the channel's noise sigma) is excluded and the
 // segment refitted, the worst one first, one per pass; rejected samples are excluded everywhere.
+// A burst of consecutive bad samples is not told from a misfit: its segments shrink to the
+// minimum length and keep their raw samples (single outliers are rejected).
 #pragma once
 
 #include <functional>
@@ -27,6 +33,9 @@ struct SlidingOptions {
   double span_s = 120.0;     ///< nominal segment length
   double fit_tolerance = 2.0;
   double outlier_threshold = 8.0;
+  double bias_tolerance = 0.5;        ///< largest model misfit over a segment, in noise sigmas
+  int bias_window = 8;                ///< consecutive pairs of samples of the local misfit test
+  double local_bias_tolerance = 1.0;  ///< largest misfit over such a window, in noise sigmas
   int minPoints() const { return std::max(2 * (degree + 1), 2 * overlap + 2); }
 };
 

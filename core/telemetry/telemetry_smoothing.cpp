@@ -125,7 +125,10 @@ SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t
   std::nth_element(est.begin(), est.begin() + static_cast<std::ptrdiff_t>(est.size() / 2), est.end());
   // median of |D^8| over 3 components: rms-like, scaled to one component's sigma (chi_3 median 1.538 / sqrt 3)
   const double s_est = est[est.size() / 2] * std::sqrt(3.0) / 1.538;
-  const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(3, std::max(s_est, 1e-9));
+  // Floor: 1e-7 per MRP component, 0.08 arcsec of rotation per axis, well below any star
+  // tracker's noise (~1-10 arcsec): noise-free telemetry is fitted to that level, and a sample
+  // must be > 0.6 arcsec from the fit to be rejected (not a fit's rounding or tiny misfit).
+  const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(3, std::max(s_est, 1e-7));
   auto ref = [&](const SlidingSegment& seg) { return q[(seg.begin + seg.end) / 2]; };
   const SlidingFit fit = slidingLeastSquares(
       t,

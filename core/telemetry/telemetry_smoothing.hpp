@@ -6,7 +6,7 @@
 //    LEO); sparser orbits are left to the orbit-aware interpolation (orbit_blend.hpp).
 //  - Attitudes: 7th-order polynomials of the MRP relative to each segment's middle sample
 //    (001: route segments by 7th-order MRP polynomials; a slew gets its own shorter segments by
-//    the residual test), nominal span 120 s, noise floor 1e-9 (~0.0004 arcsec).
+//    the residual tests), nominal span 120 s, noise floor 1e-7 per MRP component (0.08 arcsec).
 // Overlaps of 7 samples are blended by a linear ramp. Rejected samples (outliers) are reported
 // with their time and their distance from the fit; their smoothed value is the fit's.
 #pragma once

@@ -107,7 +107,7 @@ void TelemetryDockWidget::refresh() {
       for (QAbstractAxis* a : axes) s->attachAxis(a);
       runs_[k].push_back(s);
     }
-    double t0 = 0, t1 = 1, y1 = 1;
+    double t0 = 0, t1 = 1, y1 = 0;  // the y range fits the curve (rates are ~1e-3 deg/s)
     if (session_->isLoaded()) {
       t0 = session_->replay()->t0_s();
       t1 = std::max(session_->replay()->t1_s(), t0 + 1e-3);
@@ -117,7 +117,7 @@ void TelemetryDockWidget::refresh() {
     for (QAbstractAxis* a : axes) {
       auto* v = static_cast<QValueAxis*>(a);
       if (a->orientation() == Qt::Horizontal) v->setRange(t0, t1);
-      else v->setRange(0.0, y1 * 1.05);
+      else v->setRange(0.0, y1 > 0.0 ? y1 * 1.05 : 1.0);
     }
   }
   setTime(t_s_);

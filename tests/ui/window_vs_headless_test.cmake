@@ -70,3 +70,11 @@ compare("window xcb vs osmesa" ${window} ${headless} 0.5 0.001)
 run("vizir-cli render" ${CMAKE_COMMAND} -E env --unset=QT_QPA_PLATFORM ${VIZIR_CLI} render
     ${MISSION} --from 565 --to 565 --size ${w}x${h} --out ${WORK}/frames)
 compare("window xcb vs vizir-cli render" ${window} ${WORK}/frames/frame_00000.png 1.0 0.002)
+
+# Between two routes (650 s, a slew): the window shows the slew the CLI plans, not a nadir pose.
+run("vizir on osmesa at 650 s" ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=osmesa
+    QT_QPA_PLATFORM_PLUGIN_PATH=${PLUGINS} ${VIZIR} ${MISSION} --at-time 650 --size 1280x800
+    --screenshot-3d ${WORK}/slew_window.png)
+run("vizir-cli render at 650 s" ${CMAKE_COMMAND} -E env --unset=QT_QPA_PLATFORM ${VIZIR_CLI} render
+    ${MISSION} --from 650 --to 650 --size ${w}x${h} --out ${WORK}/slew_frames)
+compare("slew: window vs vizir-cli render" ${WORK}/slew_window.png ${WORK}/slew_frames/frame_00000.png 1.0 0.002)

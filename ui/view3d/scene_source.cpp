@@ -9,6 +9,9 @@ std::shared_ptr<const SceneSource> SceneSource::make(const ComputeResultPtr& res
   std::vector<render::SceneStretch> stretches;
   for (const RouteOutcome& r : result->routes)
     if (r.plan && r.guidance) stretches.push_back({r.plan, r.guidance, r.simulation});
+  if (result->full_plan)  // the slews between the routes, as `vizir-cli render` shows them
+    for (const RouteGuidance& g : result->full_plan->routes())
+      if (g.route_index < 0) stretches.push_back({result->full_plan, &g, nullptr});
   source->t0_s_ = result->span_t0_s;
   source->t1_s_ = result->span_t1_s;
   source->builder_ = std::make_unique<render::SceneBuilder>(result->mission, std::move(stretches),

@@ -1,5 +1,5 @@
 // The 3D view's data: the SceneBuilder of one computation (every route's guidance stretch with
-// its closed-loop simulation, ComputeResult) and, when a telemetry file is loaded, its replay.
+// its closed-loop simulation, and the slews of the whole plan between them: ComputeResult) and, when a telemetry file is loaded, its replay.
 // frameAt() samples both at one time into the SceneStates a frame shows; it only reads immutable
 // results, so it runs on a worker thread (the view never computes on the GUI thread).
 #pragma once

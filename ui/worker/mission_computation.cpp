@@ -79,6 +79,18 @@ std::shared_ptr<const ComputeResult> computeMission(const Mission& mission,
     }
   }
 
+  // The slews joining the routes, as the CLI plans them (the views show them between routes).
+  const bool all_routes = std::all_of(out->routes.begin(), out->routes.end(),
+                                      [](const RouteOutcome& o) { return o.plan != nullptr; });
+  if (n > 1 && all_routes) {
+    try {
+      out->full_plan = GuidancePlan::compute(mission);
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      out->errors.push_back(std::string("slews between the routes: ") + e.what());
+    }
+  }
   progress(double(n) / (n + 1.0), "ground track");
   double t0 = n ? 1e300 : 0.0, t1 = n ? -1e300 : kEmptySpan_s;
   for (const RouteOutcome& o : out->routes) {

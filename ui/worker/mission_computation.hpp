@@ -38,6 +38,9 @@ struct ComputeResult {
   std::shared_ptr<const GuidanceEnvironment> environment;  ///< null when the orbit is invalid
   double span_t0_s = 0.0, span_t1_s = 0.0;                 ///< what environment covers
   std::vector<GeoTimePoint> ground_track;                  ///< sub-satellite points
+  /// The whole mission's plan (as `vizir-cli guidance`), for its slews between routes; null
+  /// when a route failed or the slews could not be planned (then in `errors`).
+  std::shared_ptr<const GuidancePlan> full_plan;
 
   /// The route whose span contains t (the first one), or -1.
   int routeAt(double t_s) const;

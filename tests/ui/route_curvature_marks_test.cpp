@@ -119,12 +119,24 @@ class RouteCurvatureMarksTest : public QObject {
       if (qEnvironmentVariableIsSet("VIZIR_SAVE_VIEWS")) img.save(name);
       return img;
     };
+    // The middle of span i on the spline the guidance follows (the map draws the curve).
     auto mid = [&](const RouteSpec& r, int i) {
+      const int k = &r == &m.routes[0] ? 0 : 1;
+      const LatLonDeg c = model.curvatureMarks(k)->spans[i].path_deg[kSplinePathSamples / 2];
+      return v.toScreen(c.lat_deg, c.lon_deg);
+    };
+    auto chordMid = [&](const RouteSpec& r, int i) {
       const LatLonDeg a = r.points_deg[i], b = r.points_deg[i + 1];
       return (v.toScreen(a.lat_deg, a.lon_deg) + v.toScreen(b.lat_deg, b.lon_deg)) / 2.0;
     };
     const QImage sharpImg = paint(m.routes[0], 0.001, QStringLiteral("curvature_sharp.png"));
-    for (int i = 0; i < 4; ++i) QCOMPARE(sharpImg.pixelColor(mid(m.routes[0], i).toPoint()), kCurvatureBad);
+    for (int i = 0; i < 4; ++i) {
+      QCOMPARE(sharpImg.pixelColor(mid(m.routes[0], i).toPoint()), kCurvatureBad);
+      // Drawn along the spline, not the chord: the chord's middle is off the line where the
+      // spline bows away from it by more than the 5 px pen.
+      const double bow = QLineF(mid(m.routes[0], i), chordMid(m.routes[0], i)).length();
+      if (bow > 6.0) QVERIFY(sharpImg.pixelColor(chordMid(m.routes[0], i).toPoint()) != kCurvatureBad);
+    }
     const QString tip = curvatureTip(v, model, mid(m.routes[0], 2));
     const QImage gentleImg = paint(m.routes[1], 0.03, QStringLiteral("curvature_gentle.png"));
     auto near = [](const QImage& img, QPoint c, const QColor& colour) {  // within a pixel

@@ -26,20 +26,21 @@ QString curvatureTip(const MapView& v, const MapModel& m, const QPointF& pos, do
   for (int k = 0; k < static_cast<int>(m.mission().routes.size()); ++k) {
     const auto& marks = m.curvatureMarks(k);
     if (!marks) continue;
-    const std::vector<LatLonDeg> pts = m.pointsOf(k);
-    // Longitudes taken near the cursor's, consecutive points unwrapped.
-    std::vector<QPointF> s;
-    double lon = pts.empty() ? 0.0 : pts[0].lon_deg - 360.0 * std::round((pts[0].lon_deg - lon_c) / 360.0);
-    for (size_t i = 0; i < pts.size(); ++i) {
-      if (i > 0) {
-        double d = pts[i].lon_deg - pts[i - 1].lon_deg;
-        d -= 360.0 * std::round(d / 360.0);
-        lon += d;
+    for (size_t i = 0; i < marks->spans.size(); ++i) {
+      // Distance to the span's spline (the drawn curve), longitudes unwrapped near the cursor's.
+      const std::vector<LatLonDeg>& path = marks->spans[i].path_deg;
+      if (path.size() < 2) continue;
+      double lon = path[0].lon_deg - 360.0 * std::round((path[0].lon_deg - lon_c) / 360.0);
+      QPointF prev = v.toScreen(path[0].lat_deg, lon);
+      double d = 1e300;
+      for (size_t j = 1; j < path.size(); ++j) {
+        double dl = path[j].lon_deg - path[j - 1].lon_deg;
+        dl -= 360.0 * std::round(dl / 360.0);
+        lon += dl;
+        const QPointF q = v.toScreen(path[j].lat_deg, lon);
+        d = std::min(d, distanceToSegment(pos, prev, q));
+        prev = q;
       }
-      s.push_back(v.toScreen(pts[i].lat_deg, lon));
-    }
-    for (size_t i = 0; i < marks->spans.size() && i + 1 < s.size(); ++i) {
-      const double d = distanceToSegment(pos, s[i], s[i + 1]);
       if (d > best) continue;
       best = d;
       const CurvatureSpan& c = marks->spans[i];

@@ -272,6 +272,27 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
       const int a = i % static_cast<int>(pts.size()), b = j % static_cast<int>(pts.size());
       return pointColour(vis.point_off_nadir_deg[a] >= vis.point_off_nadir_deg[b] ? a : b);
     };
+    // A curve route with a spline: each span drawn along it (unwrapped with the points, so the
+    // spans continue across the antimeridian as the points do).
+    const auto& marks = m.curvatureMarks(k);
+    std::vector<QPolygonF> spans;
+    if (marks && marks->spans.size() + 1 == pts.size()) {
+      std::vector<LatLonDeg> all;
+      for (const CurvatureSpan& s : marks->spans) all.insert(all.end(), s.path_deg.begin(), s.path_deg.end());
+      const Unwrapped w = unwrapGeo(v, all);
+      const double shift = u.poly.first().x() - w.poly.first().x();  // same copy as the points
+      int at = 0;
+      for (const CurvatureSpan& s : marks->spans) {
+        QPolygonF span = w.poly.mid(at, static_cast<int>(s.path_deg.size()));
+        span.translate(shift, 0.0);
+        spans.push_back(span);
+        at += static_cast<int>(s.path_deg.size());
+      }
+    }
+    auto segment = [&](int i) {  // span i, from point i to point i + 1
+      if (i < static_cast<int>(spans.size())) p.drawPolyline(spans[i]);
+      else p.drawLine(u.poly[i], u.poly[i + 1]);
+    };
     forEachCopy(p, v, u.lon_min, u.lon_max, [&] {
       p.setPen(QPen(c, sel ? 2.5 : 2));
       p.setBrush(Qt::NoBrush);
@@ -282,17 +303,19 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
       } else if (graded) {
         for (int i = 1; i < u.poly.size(); ++i) {
           p.setPen(QPen(worse(i - 1, i), 3));
-          p.drawLine(u.poly[i - 1], u.poly[i]);
+          segment(i - 1);
         }
+      } else if (!spans.empty()) {
+        for (int i = 0; i + 1 < u.poly.size(); ++i) segment(i);
       } else {
         p.drawPolyline(u.poly);
       }
       // Spans of a curve route beyond 000 eq 12's curvature limit, over whatever colour.
-      if (const auto& marks = m.curvatureMarks(k))
+      if (marks)
         for (int i = 0; i < static_cast<int>(marks->spans.size()) && i + 1 < u.poly.size(); ++i)
           if (marks->spans[i].beyond) {
             p.setPen(QPen(kCurvatureBad, 5, Qt::SolidLine, Qt::RoundCap));
-            p.drawLine(u.poly[i], u.poly[i + 1]);
+            segment(i);
           }
       for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
         const bool selPt = sel && i == m.selectedPoint();

@@ -68,6 +68,10 @@ std::optional<RouteCurvatureMarks> routeCurvatureMarks(const Mission& m, const R
       span.max_curvature_1_m = std::max(span.max_curvature_1_m, std::abs(geodesicCurvature_1_m(*curve, earth, s)));
     }
     span.beyond = span.max_curvature_1_m > marks.limit_1_m;
+    for (int k = 0; k <= kSplinePathSamples; ++k) {
+      const Geodetic g = earth.toGeodetic(curve->point_ecef_m(s0 + (s1 - s0) * k / kSplinePathSamples));
+      span.path_deg.push_back({g.lat_rad * 180.0 / M_PI, g.lon_rad * 180.0 / M_PI});
+    }
     marks.spans.push_back(span);
   }
   return marks;

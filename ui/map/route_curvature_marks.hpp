@@ -21,6 +21,9 @@ namespace vizir::ui {
 struct CurvatureSpan {
   double max_curvature_1_m = 0.0;  ///< max |kappa_g| over the span
   bool beyond = false;             ///< max_curvature_1_m > the limit
+  /// The spline between the two points (kSplinePathSamples + 1 places, ends included): the map
+  /// draws the curve the guidance follows, not the chord.
+  std::vector<LatLonDeg> path_deg;
 };
 
 struct RouteCurvatureMarks {
@@ -33,6 +36,7 @@ struct RouteCurvatureMarks {
 };
 
 constexpr int kCurvatureSamplesPerSpan = 8;
+constexpr int kSplinePathSamples = 16;
 
 /// Marks for `points` of route `spec` (the document's or the drag preview's points); nullopt
 /// for other kinds, fewer than three points, points too close for a spline, or no range.

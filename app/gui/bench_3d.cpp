@@ -45,6 +45,11 @@ int runBench3d(const QString& mission_path, double seconds, QSize size, std::opt
   QElapsedTimer clock;
   clock.start();
   while (view.framesShown() < 5 && clock.elapsed() < 30000) QApplication::processEvents(QEventLoop::AllEvents, 10);
+  if (view.framesShown() < 5 || view.image().isNull()) {
+    std::fprintf(stderr, "vizir: --bench-3d: the 3D view drew no frame within 30 s%s%s\n",
+                 view.error().isEmpty() ? "" : ": ", qPrintable(view.error()));
+    return 1;
+  }
   const QSize frame = view.image().size();
   time.play();
   const int f0 = view.framesShown();
@@ -60,6 +65,7 @@ int runBench3d(const QString& mission_path, double seconds, QSize size, std::opt
 
   // Baseline: the frames one after the other through the CLI's renderer, same size and times.
   const auto source = ui::SceneSource::make(result);
+  if (!source) return 1;  // not reached: the view drew frames from the same result
   render::SceneRenderer renderer(frame);
   renderer.render(source->builder().at(start), view.viewSettings());  // warm up
   const int n = std::max(10, shown / 2);

@@ -82,8 +82,9 @@ bool batchRequested(int argc, char** argv) {
   return false;
 }
 
-/// Waits until the 3D view has shown `frames` frames at the current time (textures load over
-/// the first frames), at most timeout_ms. False when it has no OpenGL or timed out.
+/// Waits until the 3D view has shown `frames` frames at the current time and its last frame is
+/// complete (the Earth's images uploaded), at most timeout_ms. False when it has no OpenGL or
+/// timed out.
 bool waitFor3dFrames(vizir::ui::SceneView* view, int frames, int timeout_ms) {
   if (!view->openGlAvailable()) return false;
   QElapsedTimer clock;
@@ -91,14 +92,14 @@ bool waitFor3dFrames(vizir::ui::SceneView* view, int frames, int timeout_ms) {
   const int start = view->framesShown();
   int seen = start;
   view->setTime(view->time_s());
-  while (view->framesShown() - start < frames && clock.elapsed() < timeout_ms) {
+  while ((view->framesShown() - start < frames || !view->complete()) && clock.elapsed() < timeout_ms) {
     QApplication::processEvents(QEventLoop::AllEvents, 20);
     if (view->framesShown() != seen) {
       seen = view->framesShown();
       view->setTime(view->time_s());  // another frame of the same time
     }
   }
-  return view->framesShown() - start >= frames;
+  return view->framesShown() - start >= frames && view->complete();
 }
 
 }  // namespace
@@ -197,15 +198,21 @@ int main(int argc, char** argv) {
   if (atTime) w.setMissionTime(atTime);
   if (parser.isSet(telemetryOpt)) {
     vizir::ui::TelemetryFeature* tm = w.telemetry();
-    bool failed = false;
-    QObject::connect(tm->session(), &vizir::ui::TelemetrySession::failed, &w, [&failed] { failed = true; });
     tm->openFile(parser.value(telemetryOpt));
     if (batch) {  // the replay is built on a worker thread: wait for it
+      bool failed = false;
+      QObject guard;  // the connection ends with this block
+      QObject::connect(tm->session(), &vizir::ui::TelemetrySession::failed, &guard,
+                       [&failed] { failed = true; });
       QElapsedTimer clock;
       clock.start();
       while (!failed && (!tm->session()->isLoaded() || tm->session()->isBusy()) && clock.elapsed() < 60000)
         QApplication::processEvents(QEventLoop::AllEvents, 20);
-      if (failed || !tm->session()->isLoaded()) return kExitBadInput;
+      if (failed) return kExitBadInput;  // the message went to stderr (StderrPrompts)
+      if (!tm->session()->isLoaded()) {
+        printErr(QStringLiteral("vizir: --telemetry: the replay was not ready within 60 s"));
+        return kExitFailure;
+      }
     }
   }
 

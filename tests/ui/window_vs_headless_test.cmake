@@ -78,3 +78,16 @@ run("vizir on osmesa at 650 s" ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=osmesa
 run("vizir-cli render at 650 s" ${CMAKE_COMMAND} -E env --unset=QT_QPA_PLATFORM ${VIZIR_CLI} render
     ${MISSION} --from 650 --to 650 --size ${w}x${h} --out ${WORK}/slew_frames)
 compare("slew: window vs vizir-cli render" ${WORK}/slew_window.png ${WORK}/slew_frames/frame_00000.png 1.0 0.002)
+
+# A route of several stretches (the second look of a stereo pair, 1119 s): guided in the window
+# as in the batch export, not the nadir pose.
+get_filename_component(data ${MISSION} DIRECTORY)
+set(stereo ${data}/../../tests/data/valid/stereo.json)
+run("vizir on osmesa, stereo" ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=osmesa
+    QT_QPA_PLATFORM_PLUGIN_PATH=${PLUGINS} ${VIZIR} ${stereo} --at-time 1119 --size 1280x800
+    --screenshot-3d ${WORK}/stereo_window.png)
+png_size(${WORK}/stereo_window.png sw sh)
+run("vizir-cli render, stereo" ${CMAKE_COMMAND} -E env --unset=QT_QPA_PLATFORM ${VIZIR_CLI} render
+    ${stereo} --from 1119 --to 1119 --size ${sw}x${sh} --out ${WORK}/stereo_frames)
+compare("second stereo look: window vs vizir-cli render" ${WORK}/stereo_window.png
+        ${WORK}/stereo_frames/frame_00000.png 1.0 0.002)

@@ -280,14 +280,17 @@ void drawRoutes(QPainter& p, const MapView& v, const MapModel& m) {
       std::vector<LatLonDeg> all;
       for (const CurvatureSpan& s : marks->spans) all.insert(all.end(), s.path_deg.begin(), s.path_deg.end());
       const Unwrapped w = unwrapGeo(v, all);
-      const double shift = u.poly.first().x() - w.poly.first().x();  // same copy as the points
       int at = 0;
-      for (const CurvatureSpan& s : marks->spans) {
-        QPolygonF span = w.poly.mid(at, static_cast<int>(s.path_deg.size()));
-        span.translate(shift, 0.0);
+      for (size_t i = 0; i < marks->spans.size(); ++i) {
+        QPolygonF span = w.poly.mid(at, static_cast<int>(marks->spans[i].path_deg.size()));
+        // Each span onto its own points' copy (its first sample is point i: the two differ by a
+        // whole number of turns, whatever the spline did near a pole).
+        span.translate(u.poly[static_cast<int>(i)].x() - span.first().x(), 0.0);
         spans.push_back(span);
-        at += static_cast<int>(s.path_deg.size());
+        at += static_cast<int>(marks->spans[i].path_deg.size());
       }
+      u.lon_min = std::min(u.lon_min, w.lon_min);  // a bulge past the points' longitudes is drawn
+      u.lon_max = std::max(u.lon_max, w.lon_max);
     }
     auto segment = [&](int i) {  // span i, from point i to point i + 1
       if (i < static_cast<int>(spans.size())) p.drawPolyline(spans[i]);

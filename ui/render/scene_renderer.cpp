@@ -51,6 +51,7 @@ struct SceneRenderer::Impl {
   QTexture2D *colour = nullptr, *depth = nullptr;
   std::unique_ptr<Scene3D> scene;
   bool busy = false, warmed = false;
+  bool pump_queued = false;  // one chain of frames at a time
   std::function<void()> pending;  // the latest async request waiting for the current one
 };
 
@@ -121,7 +122,10 @@ void SceneRenderer::renderAsync(const SceneState& scene, const ViewSettings& vie
   QRenderCaptureReply* reply = d_->capture->requestCapture(QRect(QPoint(), size_));
   // Frames start from the event loop, never from inside one: a request made in `done` (the
   // capture's completed signal, emitted while Qt 3D processes a frame) would re-enter it.
-  QTimer::singleShot(0, this, &SceneRenderer::pump);
+  if (!d_->pump_queued) {
+    d_->pump_queued = true;
+    QTimer::singleShot(0, this, &SceneRenderer::pump);
+  }
   connect(reply, &QRenderCaptureReply::completed, this, [this, reply, done]() {
     QImage img = reply->image().convertToFormat(QImage::Format_RGB32);
     reply->deleteLater();
@@ -136,10 +140,16 @@ void SceneRenderer::renderAsync(const SceneState& scene, const ViewSettings& vie
 }
 
 void SceneRenderer::pump() {  // frames until the capture completed (its slot clears busy)
+  d_->pump_queued = false;
   if (!d_->busy) return;
   d_->engine.processFrame();
-  QTimer::singleShot(0, this, &SceneRenderer::pump);
+  if (d_->busy && !d_->pump_queued) {
+    d_->pump_queued = true;
+    QTimer::singleShot(0, this, &SceneRenderer::pump);
+  }
 }
+
+bool SceneRenderer::texturesSettled() const { return d_->scene->texturesSettled(); }
 
 QImage SceneRenderer::render(const SceneState& scene, const ViewSettings& view) {
   // The Earth's images load asynchronously: the first frames are rendered until they are

@@ -38,6 +38,10 @@ class SceneRenderer : public QObject {
   void renderAsync(const SceneState& scene, const ViewSettings& view,
                    std::function<void(QImage)> done);
 
+  /// The Earth's images are uploaded: frames from now on are complete (the first ones of a new
+  /// renderer may lack them; render() waits for them, renderAsync() callers check this).
+  bool texturesSettled() const;
+
   /// GL_RENDERER / GL_VERSION of the context Qt 3D renders with (after the first frame).
   QString glDescription() const;
 

@@ -91,7 +91,10 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), gl_(probeOpenGl()) {
   if (!gl_) fpsLabel_->setText(tr("no OpenGL on this platform"));
 }
 
-SceneView::~SceneView() { watcher_.waitForFinished(); }
+SceneView::~SceneView() {
+  watcher_.waitForFinished();
+  renderer_.reset();  // before the members its pending capture's callback uses
+}
 
 render::SceneDrive SceneView::drive() const {
   return driveBox_->currentIndex() == 1 ? render::SceneDrive::Simulation : render::SceneDrive::Guidance;
@@ -129,9 +132,10 @@ void SceneView::setTime(double t_s) {
 }
 
 void SceneView::setTelemetry(std::shared_ptr<const TelemetryReplay> replay) {
+  const bool fresh = replay && replay != telemetry_;  // a new file (not new discrepancies)
   telemetry_ = std::move(replay);
   besideBox_->setEnabled(telemetry_ != nullptr);
-  if (telemetry_) {  // telemetry beside what the simulation expected
+  if (fresh) {  // telemetry beside what the simulation expected; the user's choice after that
     besideBox_->setChecked(true);
     driveBox_->setCurrentIndex(1);
   }
@@ -236,6 +240,9 @@ void SceneView::showFrame() {
     fpsFrames_ = 0;
     fpsLabel_->setText(tr("%1 frames/s").arg(fps_, 0, 'f', 1));
   }
+  // The frame of a renderer whose Earth images were still loading: draw again until they are in.
+  complete_ = renderer_->texturesSettled();
+  if (!complete_) dirty_ = true;
   update(imageRect());
   busy_ = false;
   emit frameShown();

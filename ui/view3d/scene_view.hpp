@@ -44,6 +44,9 @@ class SceneView : public QWidget {
   /// The last frame shown (both panes composed), for tests and screenshots.
   const QImage& image() const { return image_; }
   int framesShown() const { return frames_; }
+  /// The last frame shown was drawn with the Earth's images (a new renderer's first ones may
+  /// not be: the view then draws again by itself).
+  bool complete() const { return complete_; }
   double time_s() const { return t_s_; }
   QString error() const { return error_; }
   /// Height of the control bar above the image.
@@ -87,7 +90,7 @@ class SceneView : public QWidget {
   std::shared_ptr<const TelemetryReplay> telemetry_;
   render::ViewSettings view_;
   double t_s_ = 0.0;
-  bool busy_ = false, dirty_ = false;
+  bool busy_ = false, dirty_ = false, complete_ = false;
   QFutureWatcher<SceneFrame> watcher_;
   SceneFrame frame_;
   QImage panes_[2];

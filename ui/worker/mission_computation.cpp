@@ -84,7 +84,12 @@ std::shared_ptr<const ComputeResult> computeMission(const Mission& mission,
                                       [](const RouteOutcome& o) { return o.plan != nullptr; });
   if (n > 1 && all_routes) {
     try {
-      out->full_plan = GuidancePlan::compute(mission);
+      Progress part;  // cancellable like the rest; reported in the last route's share
+      part.cancel = progress.cancel;
+      part.report = [&progress, n](double f, const std::string& stage) {
+        if (progress.report) progress.report((n - 0.1 + 0.1 * f) / (n + 1.0), "slews: " + stage);
+      };
+      out->full_plan = GuidancePlan::compute(mission, {}, part);
     } catch (const Cancelled&) {
       throw;
     } catch (const std::exception& e) {

@@ -42,10 +42,7 @@ int runBench3d(const QString& mission_path, double seconds, QSize size, std::opt
   view.setResult(result);
   view.setTime(start);
   // Warm up (the source is built, the textures uploaded), then measure while playing.
-  QElapsedTimer clock;
-  clock.start();
-  while (view.framesShown() < 5 && clock.elapsed() < 30000) QApplication::processEvents(QEventLoop::AllEvents, 10);
-  if (view.framesShown() < 5 || view.image().isNull()) {
+  if (!view.waitForCompleteFrames(3, 30000) || view.image().isNull()) {
     std::fprintf(stderr, "vizir: --bench-3d: the 3D view drew no frame within 30 s%s%s\n",
                  view.error().isEmpty() ? "" : ": ", qPrintable(view.error()));
     return 1;
@@ -53,7 +50,8 @@ int runBench3d(const QString& mission_path, double seconds, QSize size, std::opt
   const QSize frame = view.image().size();
   time.play();
   const int f0 = view.framesShown();
-  clock.restart();
+  QElapsedTimer clock;
+  clock.start();
   QEventLoop loop;
   QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
   loop.exec();

@@ -82,26 +82,6 @@ bool batchRequested(int argc, char** argv) {
   return false;
 }
 
-/// Waits until the 3D view has shown `frames` frames at the current time and its last frame is
-/// complete (the Earth's images uploaded), at most timeout_ms. False when it has no OpenGL or
-/// timed out.
-bool waitFor3dFrames(vizir::ui::SceneView* view, int frames, int timeout_ms) {
-  if (!view->openGlAvailable()) return false;
-  QElapsedTimer clock;
-  clock.start();
-  const int start = view->framesShown();
-  int seen = start;
-  view->setTime(view->time_s());
-  while ((view->framesShown() - start < frames || !view->complete()) && clock.elapsed() < timeout_ms) {
-    QApplication::processEvents(QEventLoop::AllEvents, 20);
-    if (view->framesShown() != seen) {
-      seen = view->framesShown();
-      view->setTime(view->time_s());  // another frame of the same time
-    }
-  }
-  return view->framesShown() - start >= frames && view->complete();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -228,7 +208,7 @@ int main(int argc, char** argv) {
   QApplication::processEvents();
   QApplication::processEvents();
   if ((parser.isSet(show3dOpt) || parser.isSet(shot3dOpt)) && !pos.isEmpty() &&
-      !waitFor3dFrames(view3d, 3, 30000))
+      !view3d->waitForCompleteFrames(3, 30000))
     printErr(view3d->openGlAvailable()
                  ? QStringLiteral("vizir: the 3D view drew no frame within 30 s")
                  : QStringLiteral("vizir: no OpenGL on this platform: the 3D view is empty"));

@@ -1,6 +1,8 @@
 #include "ui/view3d/scene_view.hpp"
 
 #include <QCheckBox>
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -115,6 +117,23 @@ void SceneView::setViewSettings(const render::ViewSettings& view) {
                                 std::begin(kViews)));
   emit viewSettingsChanged();
   requestFrame();
+}
+
+bool SceneView::waitForCompleteFrames(int frames, int timeout_ms) {
+  if (!gl_) return false;
+  QElapsedTimer clock;
+  clock.start();
+  const int start = frames_;
+  int seen = start;
+  setTime(t_s_);
+  while ((frames_ - start < frames || !complete_) && clock.elapsed() < timeout_ms) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (frames_ != seen) {
+      seen = frames_;
+      setTime(t_s_);  // another frame of the same time
+    }
+  }
+  return frames_ - start >= frames && complete_;
 }
 
 void SceneView::setResult(const ComputeResultPtr& result) {

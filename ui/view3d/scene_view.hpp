@@ -47,6 +47,9 @@ class SceneView : public QWidget {
   /// The last frame shown was drawn with the Earth's images (a new renderer's first ones may
   /// not be: the view then draws again by itself).
   bool complete() const { return complete_; }
+  /// Batch use: draws the current time `frames` times (running the event loop) until the last
+  /// frame is complete, at most timeout_ms. False without OpenGL or on time-out.
+  bool waitForCompleteFrames(int frames, int timeout_ms);
   double time_s() const { return t_s_; }
   QString error() const { return error_; }
   /// Height of the control bar above the image.

@@ -10,7 +10,8 @@ void paintOverlay(QImage& frame, const SceneState& s) {
   QPainter p(&frame);
   p.setRenderHint(QPainter::Antialiasing);
   QFont font(QStringLiteral("DejaVu Sans"));
-  font.setPixelSize(std::max(9, frame.height() / 40));
+  // A fortieth of the height, narrower in a narrow frame (a side-by-side pane), 8 px at least.
+  font.setPixelSize(std::max(8, std::min(frame.height() / 40, frame.width() / 56)));
   p.setFont(font);
   const int line = p.fontMetrics().height();
   int y = line;

@@ -7,6 +7,8 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <QChartView>
+#include <QValueAxis>
 #include <cmath>
 
 #include "core/mission/mission_json.hpp"
@@ -75,6 +77,15 @@ class PlotsImvTest : public QObject {
     QVERIFY(panel.exportPng(png));
     QImage img(png);
     QVERIFY(img.width() > 100 && img.height() > 100);
+    // Every chart's time axis is the route's span (not from t = 0), its value axis the curves'.
+    for (int i = 0; i < panel.tabs()->count(); ++i) {
+      auto* view = qobject_cast<QChartView*>(panel.tabs()->widget(i));
+      QVERIFY(view);
+      const auto* x = qobject_cast<QValueAxis*>(view->chart()->axes(Qt::Horizontal).value(0));
+      QVERIFY(x);
+      QCOMPARE(x->min(), panel.data().t_s.front());
+      QCOMPARE(x->max(), panel.data().t_s.back());
+    }
     panel.setSelectedRoute(2);
     QCOMPARE(panel.data().route, 2);
   }

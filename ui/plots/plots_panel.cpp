@@ -145,10 +145,16 @@ void PlotsPanel::rebuild() {
     marker->setProperty("hi", hi);
     chart->addSeries(marker);
     chart->createDefaultAxes();
-    const auto axes = chart->axes();
-    if (axes.size() >= 2) {
-      axes[0]->setTitleText(tr("t, s"));
-      axes[1]->setTitleText(g.unit);
+    // The ranges are the route's span and the curves' extent: the default axes would also take
+    // in the (still empty) marker, i.e. t = 0.
+    for (QAbstractAxis* a : chart->axes(Qt::Horizontal)) {
+      a->setTitleText(tr("t, s"));
+      a->setRange(data_.t_s.front(), std::max(data_.t_s.back(), data_.t_s.front() + 1e-3));
+    }
+    for (QAbstractAxis* a : chart->axes(Qt::Vertical)) {
+      a->setTitleText(g.unit);
+      const double pad = 0.03 * (hi - lo);
+      a->setRange(lo - pad, hi + pad);
     }
     chart->legend()->setAlignment(Qt::AlignBottom);
     chart->setMargins(QMargins(2, 2, 2, 2));

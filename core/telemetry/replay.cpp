@@ -115,16 +115,8 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
     for (auto [b, e] : runs(att.t_s, s.max_gap_s, "attitude", rp.events_)) {
       const std::vector<double> t(att.t_s.begin() + static_cast<std::ptrdiff_t>(b),
                                   att.t_s.begin() + static_cast<std::ptrdiff_t>(e));
-      SmoothedAttitudes sm;
-      if (o.smooth) {
-        sm = smoothAttitudes(att, b, e, o.smoothing, rp.events_);
-      } else {  // the raw samples, rates from differences
-        for (size_t i = b; i < e; ++i) {
-          const size_t i0 = i == b ? b : i - 1, i1 = i + 1 == e ? e - 1 : i + 1;
-          sm.x.push_back({att.q_body_from_eci[i],
-                          rateBetween(att.q_body_from_eci[i0], att.q_body_from_eci[i1], att.t_s[i1] - att.t_s[i0])});
-        }
-      }
+      const SmoothedAttitudes sm = o.smooth ? smoothAttitudes(att, b, e, o.smoothing, rp.events_)
+                                            : rawAttitudes(att, b, e);
       s.smoothed |= sm.smoothed;
       AttitudeRun run;
       run.t0 = t.front();

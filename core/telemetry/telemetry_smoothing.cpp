@@ -91,22 +91,29 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
   return out;
 }
 
+SmoothedAttitudes rawAttitudes(const AttitudeSeries& series, size_t b, size_t e) {
+  SmoothedAttitudes out;
+  const size_t n = e - b;
+  const std::vector<double> t = slice(series.t_s, b, e);
+  const auto& q = series.q_body_from_eci;
+  out.x.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    out.x[i].q_body_from_eci = q[b + i];
+    if (n >= 2) {
+      const size_t i0 = i == 0 ? 0 : i - 1, i1 = i + 1 == n ? n - 1 : i + 1;
+      out.x[i].w_body_eci_rad_s = rateBetween(q[b + i0], q[b + i1], t[i1] - t[i0]);
+    }
+  }
+  return out;
+}
+
 SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t e,
                                   const SmoothingOptions& o, std::vector<ReplayEvent>& events) {
-  SmoothedAttitudes out;
+  SmoothedAttitudes out = rawAttitudes(series, b, e);  // what stands where nothing is smoothed
   const size_t n = e - b;
   const std::vector<double> t = slice(series.t_s, b, e);
   std::vector<Eigen::Quaterniond> q(series.q_body_from_eci.begin() + static_cast<std::ptrdiff_t>(b),
                                     series.q_body_from_eci.begin() + static_cast<std::ptrdiff_t>(e));
-  // Unsmoothed rates: central differences (one-sided at the ends).
-  out.x.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    out.x[i].q_body_from_eci = q[i];
-    if (n >= 2) {
-      const size_t i0 = i == 0 ? 0 : i - 1, i1 = i + 1 == n ? n - 1 : i + 1;
-      out.x[i].w_body_eci_rad_s = rateBetween(q[i0], q[i1], t[i1] - t[i0]);
-    }
-  }
   SlidingOptions so;
   so.span_s = o.attitude_span_s;
   if (n < static_cast<size_t>(so.minPoints())) return out;

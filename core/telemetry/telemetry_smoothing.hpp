@@ -37,6 +37,9 @@ struct SmoothedAttitudes {
   std::vector<AttitudeKinematicState> x;
   bool smoothed = false;
 };
+/// The raw samples [b, e) with rates from central differences (one-sided at the ends): what
+/// stands where nothing is smoothed.
+SmoothedAttitudes rawAttitudes(const AttitudeSeries& series, size_t b, size_t e);
 SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t e,
                                   const SmoothingOptions& o, std::vector<ReplayEvent>& events);
 

@@ -194,10 +194,9 @@ void SceneBuilder::addBoresight(SceneState& s, const Eigen::Matrix3d& R_ecef_fro
   }
 }
 
-SceneState SceneBuilder::base(double t_s) const {
+SceneState SceneBuilder::base(double t_s, const SpacecraftSample& sc) const {
   SceneState s;
   s.t_s = t_s;
-  const SpacecraftSample sc = env_->at(t_s);
   s.sun_eci = sunDirectionEci(env_->clock().tt(t_s)).normalized();
   s.R_eci_from_ecef = sc.R_ecef_from_eci.transpose();
   s.earth_a_m = env_->ellipsoid().a_m();
@@ -220,8 +219,8 @@ SceneState SceneBuilder::base(double t_s) const {
 }
 
 SceneState SceneBuilder::at(double t_s, SceneDrive drive) const {
-  SceneState s = base(t_s);
   const SpacecraftSample sc = env_->at(t_s);
+  SceneState s = base(t_s, sc);
   const SceneStretch* st = activeStretch(t_s);
   if (!st) {
     s.overlay.push_back("between routes: nadir attitude");
@@ -259,8 +258,8 @@ SceneState SceneBuilder::at(double t_s, SceneDrive drive) const {
 }
 
 SceneState SceneBuilder::atTelemetry(const ReplaySample& tm) const {
-  SceneState s = base(tm.t_s);
   const SpacecraftSample sc = env_->at(tm.t_s);
+  SceneState s = base(tm.t_s, sc);
   s.overlay.push_back("telemetry");
   StateEci eci = sc.eci;
   if (tm.has_position) {

@@ -56,7 +56,8 @@ class SceneBuilder {
 
  private:
   const SceneStretch* activeStretch(double t_s) const;
-  SceneState base(double t_s) const;  ///< Earth, Sun, orbit, ground track, routes, time line
+  /// Earth, Sun, orbit, ground track, routes, time line; sc = environment().at(t_s).
+  SceneState base(double t_s, const SpacecraftSample& sc) const;
   void addCamera(SceneState& s, const GuidanceSample& g, int reference_array, double height_m) const;
   void addGuidanceSwath(SceneState& s, const SceneStretch& st, double t_s) const;
   void addSimulatedSwath(SceneState& s, const RouteSimulation& sim, int reference_array,

@@ -96,8 +96,12 @@ SceneBuilder::SceneBuilder(const Mission& mission, std::vector<SceneStretch> str
   std::sort(stretches_.begin(), stretches_.end(), [](const SceneStretch& a, const SceneStretch& b) {
     return a.guidance->t0_s < b.guidance->t0_s;
   });
+  // The orbit's period from any state on it: a plan's own (inside its span), else a probe.
   const double t_probe = std::max(t0_s, 0.0);
-  const StateEci s0 = GuidanceEnvironment(mission, t_probe, t_probe + 1.0).at(t_probe).eci;
+  const StateEci s0 =
+      stretches_.empty()
+          ? GuidanceEnvironment(mission, t_probe, t_probe + 1.0).at(t_probe).eci
+          : stretches_.front().plan->environment().at(stretches_.front().guidance->t0_s).eci;
   const double a = 1.0 / (2.0 / s0.r_m.norm() - s0.v_m_s.squaredNorm() / kEarthMu_m3_s2);
   period_s_ = 2.0 * kPi * std::sqrt(a * a * a / kEarthMu_m3_s2);
   const double lo = t0_s - period_s_ / 2 - 1.0, hi = t1_s + period_s_ / 2 + 1.0;

@@ -17,22 +17,7 @@ function(run what)
   set(out "${so}" PARENT_SCOPE)
 endfunction()
 
-# Pixel width and height of a PNG (its IHDR chunk).
-function(png_size file wv hv)
-  if(NOT EXISTS ${file})
-    message(FATAL_ERROR "no ${file}")
-  endif()
-  file(READ ${file} sig LIMIT 8 HEX)
-  if(NOT sig STREQUAL "89504e470d0a1a0a")
-    message(FATAL_ERROR "${file} is not a PNG")
-  endif()
-  file(READ ${file} w LIMIT 4 OFFSET 16 HEX)
-  file(READ ${file} h LIMIT 4 OFFSET 20 HEX)
-  math(EXPR w "0x${w}")
-  math(EXPR h "0x${h}")
-  set(${wv} ${w} PARENT_SCOPE)
-  set(${hv} ${h} PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/png_size.cmake)
 
 # Compares two PNGs; fails beyond max_mean (0..255) or max_fraction of differing pixels.
 function(compare what a b max_mean max_fraction)

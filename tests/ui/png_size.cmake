@@ -1,0 +1,17 @@
+# png_size(FILE W H): pixel width and height of a PNG, read from its IHDR chunk; a fatal error
+# when FILE is missing or not a PNG. Included by the ctest drivers of this folder.
+function(png_size file wv hv)
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "no ${file}")
+  endif()
+  file(READ ${file} sig LIMIT 8 HEX)
+  if(NOT sig STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${file} is not a PNG (signature ${sig})")
+  endif()
+  file(READ ${file} w LIMIT 4 OFFSET 16 HEX)
+  file(READ ${file} h LIMIT 4 OFFSET 20 HEX)
+  math(EXPR w "0x${w}")
+  math(EXPR h "0x${h}")
+  set(${wv} ${w} PARENT_SCOPE)
+  set(${hv} ${h} PARENT_SCOPE)
+endfunction()

@@ -50,7 +50,7 @@ class ClosedLoopPlotsTest : public QObject {
  private slots:
   void initTestCase() {
     test::isolateSettings(tmp_);
-    demo_ = computeMission(loadMission(test::demoMissionPath().toStdString()));
+    demo_ = test::computeDemo();
     QVERIFY(demo_->errors.empty());
   }
 

@@ -31,7 +31,7 @@ class ImvMapsTest : public QObject {
   void initTestCase() {
     test::isolateSettings(tmp_);
     qRegisterMetaType<std::shared_ptr<const ImvMapGrid>>();
-    demo_ = computeMission(loadMission(QStringLiteral(VIZIR_SOURCE_DIR "/tests/data/valid/demo.json").toStdString()));
+    demo_ = test::computeDemo();
     QVERIFY(demo_->errors.empty());
   }
 

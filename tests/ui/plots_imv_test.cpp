@@ -31,7 +31,7 @@ class PlotsImvTest : public QObject {
  private slots:
   void initTestCase() {
     test::isolateSettings(tmp_);
-    demo_ = computeMission(loadMission(test::demoMissionPath().toStdString()));
+    demo_ = test::computeDemo();
     QVERIFY(demo_->errors.empty());
   }
 

@@ -111,7 +111,7 @@ class SceneViewTest : public QObject {
  private slots:
   void initTestCase() {
     test::isolateSettings(tmp_);
-    demo_ = computeMission(loadMission(VIZIR_SOURCE_DIR "/tests/data/valid/demo.json"));
+    demo_ = test::computeDemo();
     QVERIFY(demo_->errors.empty());
     QVERIFY(demo_->routes.at(0).simulation);
   }

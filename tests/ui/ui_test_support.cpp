@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/mission/mission_json.hpp"
+#include "ui/worker/mission_computation.hpp"
 
 namespace vizir::ui::test {
 
@@ -55,6 +56,8 @@ QString demoMissionPath() {
   const QString p = QStringLiteral(VIZIR_SOURCE_DIR "/resources/missions/demo.json");
   return QFileInfo::exists(p) ? p : QString();
 }
+
+ComputeResultPtr computeDemo() { return computeMission(loadMission(demoMissionPath().toStdString())); }
 
 QByteArray readAll(const QString& path) {
   QFile f(path);

@@ -8,6 +8,7 @@
 
 #include "core/mission/mission.hpp"
 #include "ui/dialogs/user_prompts.hpp"
+#include "ui/worker/guidance_worker.hpp"
 
 namespace vizir::ui::test {
 
@@ -21,6 +22,8 @@ Mission sampleMission();
 void writeMission(const Mission& m, const QString& path);
 /// resources/missions/demo.json if the repository has it, else empty.
 QString demoMissionPath();
+/// The demo mission computed as the window computes it (ui::computeMission).
+ComputeResultPtr computeDemo();
 QByteArray readAll(const QString& path);
 void writeText(const QString& path, const QByteArray& text);
 

@@ -30,6 +30,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)  # CCSDS NDM/XML
 find_package(Threads REQUIRED)
 
 if(VIZIR_GUI)

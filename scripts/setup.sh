@@ -14,7 +14,7 @@ for a in "$@"; do
 done
 
 core_pkgs=(build-essential cmake ninja-build ccache pkg-config git
-           libeigen3-dev libgeographiclib-dev liberfa-dev nlohmann-json3-dev
+           libeigen3-dev libgeographiclib-dev liberfa-dev nlohmann-json3-dev libpugixml-dev
            libgtest-dev libgmock-dev googletest libbenchmark-dev librapidcheck-dev clang)
 gui_pkgs=(qt6-base-dev qt6-base-private-dev qt6-3d-dev libqt6opengl6-dev qt6-charts-dev
           libosmesa6-dev libgl-dev xvfb xauth xplanet-images fonts-dejavu-core

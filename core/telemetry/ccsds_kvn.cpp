@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/frames/celestial_frames.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
@@ -26,6 +27,13 @@ std::string upper(std::string s) {
 std::vector<KvnLine> readKvnLines(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return kvnLinesOf(ss.str());
+}
+
+std::vector<KvnLine> kvnLinesOf(const std::string& text) {
+  std::istringstream in(text);
   std::vector<KvnLine> lines;
   std::string raw;
   for (int n = 1; std::getline(in, raw); ++n) {
@@ -62,12 +70,21 @@ double kvnNumber(const std::string& path, int line, const std::string& word) {
   return x;
 }
 
+double kvnNumber(const std::string& path, int line, const std::string& field, const std::string& word) {
+  const char* b = word.c_str();
+  char* e = nullptr;
+  const double x = std::strtod(b, &e);
+  if (e == b || *e != '\0') kvnError(path, line, field + " = '" + word + "': not a number");
+  return x;
+}
+
 FrameClass classifyFrame(const std::string& name) {
   const std::string u = upper(name);
-  if (u == "EME2000" || u == "ICRF" || u == "GCRF" || u == "J2000") return FrameClass::Eci;
-  if (startsWith(u, "ITRF")) return FrameClass::Ecef;
-  for (const char* p : {"SC_BODY", "INSTRUMENT", "SENSOR", "STAR_TRACKER", "GYRO"})
-    if (startsWith(u, p)) return FrameClass::Body;
+  if (const auto f = celestialFrameNamed(u)) return earthFixed(*f) ? FrameClass::Ecef : FrameClass::Eci;
+  for (const char* p : {"SC_BODY", "INSTRUMENT", "SENSOR", "STAR_TRACKER", "STARTRACKER", "GYRO", "IMU_FRAME",
+                        "ACC", "AST", "CSS", "DSS", "ESA", "MTA", "RW", "SA", "TAM", "ACTUATOR"})
+    if (u == p || (startsWith(u, p) && u.size() > std::string(p).size() + 1 && u[std::string(p).size()] == '_'))
+      return FrameClass::Body;
   return FrameClass::Unsupported;
 }
 
@@ -80,7 +97,7 @@ void checkVersion(const std::string& path, const KvnLine& l) {
 void checkCenter(const std::string& path, const KvnLine& l, const CcsdsReadOptions& o) {
   if (upper(l.value) != "EARTH" && !o.allow_any_center)
     kvnError(path, l.number, "CENTER_NAME = " + l.value +
-                                 ": unsupported centre body (only EARTH-centred states are replayed)");
+                                 ": the centre is not the Earth (only EARTH-centred states are replayed)");
 }
 
 TimeSystem checkTimeSystem(const std::string& path, const KvnLine& l) {
@@ -94,6 +111,49 @@ JulianDate2 kvnEpoch(const std::string& path, int line, const std::string& word,
   const auto tai = parseEpochAsTai(word, scale);
   if (!tai) kvnError(path, line, "'" + word + "' is not a valid epoch (YYYY-MM-DDThh:mm:ss.s)");
   return *tai;
+}
+
+TaiInstant kvnInstant(const std::string& path, int line, const std::string& word, TimeSystem scale) {
+  const auto t = parseEpochExact(word, scale);
+  if (!t) kvnError(path, line, "'" + word + "' is not a valid epoch (YYYY-MM-DDThh:mm:ss.s or YYYY-DDDThh:mm:ss.s)");
+  return *t;
+}
+
+CcsdsTimeBase::CcsdsTimeBase(const CcsdsReadOptions& o) {
+  if (o.epoch_utc) epoch_ = instantOfUtc(*o.epoch_utc);
+}
+
+double CcsdsTimeBase::seconds(const TaiInstant& t) {
+  if (!epoch_) epoch_ = t;
+  return secondsBetween(*epoch_, t);
+}
+
+std::optional<JulianDate2> CcsdsTimeBase::epochUtc() const {
+  if (!epoch_) return std::nullopt;
+  return utcOf(*epoch_);
+}
+
+void checkMessageHeader(const CcsdsMessage& m) {
+  checkVersion(m.path, KvnLine{m.version.line, m.version.key + " = " + m.version.value, m.version.key, m.version.value});
+  for (const CcsdsField& f : m.header)
+    if (f.key != "CREATION_DATE" && f.key != "ORIGINATOR" && f.key != "CLASSIFICATION" && f.key != "MESSAGE_ID")
+      kvnError(m.path, f.line, f.key + ": unknown " + m.kind +
+                                   " header keyword (CREATION_DATE, ORIGINATOR, CLASSIFICATION, MESSAGE_ID)");
+}
+
+const CcsdsField& requireMeta(const CcsdsMessage& m, const CcsdsSegment& s, const std::string& key) {
+  const CcsdsField* f = findField(s.meta, key);
+  if (!f) kvnError(m.path, s.line, key + " missing in the metadata block");
+  return *f;
+}
+
+TimeSystem segmentTimeSystem(const CcsdsMessage& m, const CcsdsSegment& s, std::optional<CcsdsField>& first) {
+  const CcsdsField& f = requireMeta(m, s, "TIME_SYSTEM");
+  if (first && upper(first->value) != upper(f.value))
+    kvnError(m.path, f.line, "TIME_SYSTEM = " + f.value + ": inconsistent with the first segment's " +
+                                 first->value + " (line " + std::to_string(first->line) + ")");
+  if (!first) first = f;
+  return checkTimeSystem(m.path, KvnLine{f.line, f.key + " = " + f.value, f.key, f.value});
 }
 
 }  // namespace vizir

@@ -1,4 +1,4 @@
-// Shared pieces of the CCSDS KVN readers (ODM 502.0-B-2 for OEM, ADM 504.0-B-1 for AEM):
+// Shared pieces of the CCSDS readers (ODM 502.0-B-2 for OEM, ADM 504.0-B-1/-B-2 for AEM):
 // the file as numbered "KEY = value" or data lines, strict numbers, and the metadata checks
 // both messages share (centre body, time system, frames). Every error is an InputError
 // "FILE:LINE: KEYWORD ...".
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/telemetry/ccsds_message.hpp"
 #include "core/telemetry/telemetry_time.hpp"
 #include "core/time/utc_time.hpp"
 
@@ -30,6 +31,8 @@ struct KvnLine {
 
 /// Non-empty lines of the file; InputError when it cannot be read.
 std::vector<KvnLine> readKvnLines(const std::string& path);
+/// Non-empty lines of a text (lines numbered from 1).
+std::vector<KvnLine> kvnLinesOf(const std::string& text);
 std::vector<std::string> splitWords(const std::string& text);
 std::string upper(std::string s);
 
@@ -38,9 +41,14 @@ std::string upper(std::string s);
 
 /// Strict number (the whole word); names the line when malformed. "nan" parses (NaN).
 double kvnNumber(const std::string& path, int line, const std::string& word);
+/// The same for a named field (a data column): "FIELD = 'word': not a number".
+double kvnNumber(const std::string& path, int line, const std::string& field, const std::string& word);
 
-/// Frame classes of interfaces.md: EME2000 / ICRF / GCRF (and the common alias J2000) are ECI,
-/// ITRF* is ECEF, SC_BODY_n, INSTRUMENT_n, SENSOR_n, STAR_TRACKER_n, GYRO_n are a body frame.
+/// Frame classes of interfaces.md: the celestial frames of core/frames/celestial_frames.hpp
+/// (GCRF, ICRF, EME2000, J2000, MOD, TOD, TEME) are ECI (each converted to GCRF), ITRF* and GTOD
+/// are ECEF; the spacecraft frames of ADM annex A (SC_BODY_n, INSTRUMENT_n, SENSOR_n,
+/// STAR_TRACKER_n / STARTRACKER_n, GYRO_n, IMU_FRAME_n, ACC_n, AST_n, CSS_n, DSS_n, ESA_n, MTA_n,
+/// RW_n, SA_n, TAM_n, ACTUATOR_n) are a body frame.
 enum class FrameClass { Eci, Ecef, Body, Unsupported };
 FrameClass classifyFrame(const std::string& name);
 
@@ -51,5 +59,26 @@ TimeSystem checkTimeSystem(const std::string& path, const KvnLine& l);
 
 /// Epoch word of a data line in `scale`, as TAI; names the line when malformed.
 JulianDate2 kvnEpoch(const std::string& path, int line, const std::string& word, TimeSystem scale);
+/// The same, exactly (telemetry_time.hpp).
+TaiInstant kvnInstant(const std::string& path, int line, const std::string& word, TimeSystem scale);
+
+/// The time base of one message's samples: t_s counts from options.epoch_utc (to its
+/// nanosecond), or else from the first epoch read, exactly.
+class CcsdsTimeBase {
+ public:
+  explicit CcsdsTimeBase(const CcsdsReadOptions& o);
+  double seconds(const TaiInstant& t);
+  std::optional<JulianDate2> epochUtc() const;
+
+ private:
+  std::optional<TaiInstant> epoch_;
+};
+
+/// Checks of a message shared by the OEM and AEM interpreters: the version line; the header's
+/// keywords (CREATION_DATE, ORIGINATOR, CLASSIFICATION, MESSAGE_ID); a segment's mandatory
+/// keyword; its TIME_SYSTEM, supported and the same in every segment (`first` keeps the first).
+void checkMessageHeader(const CcsdsMessage& m);
+const CcsdsField& requireMeta(const CcsdsMessage& m, const CcsdsSegment& s, const std::string& key);
+TimeSystem segmentTimeSystem(const CcsdsMessage& m, const CcsdsSegment& s, std::optional<CcsdsField>& first);
 
 }  // namespace vizir

@@ -37,11 +37,24 @@ struct TelemetryAttitudeFrame {
   int line = 0;         ///< the keyword's line
 };
 
+/// An orbit state covariance (OEM COVARIANCE block, ODM 502.0-B-2 §5.2.5): 6x6 over
+/// (r, v) in GCRF, SI units (m^2, m^2/s, m^2/s^2), at t_s.
+struct TelemetryCovariance {
+  double t_s = 0.0;
+  int line = 0;  ///< its EPOCH line
+  Eigen::Matrix<double, 6, 6> P_eci = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+/// 3-sigma of the position along its worst direction, m: 3 sqrt(largest eigenvalue of the
+/// position block); nullopt when that block is not positive semi-definite (to 1e-12 relative).
+std::optional<double> positionSigma3_m(const TelemetryCovariance& c);
+
 struct Telemetry {
   std::string source;                     ///< file name(s), for messages
   std::optional<JulianDate2> epoch_utc;   ///< absent: relative times and no scenario
   std::vector<TelemetrySample> samples;   ///< in file order (not yet sorted or checked)
   std::vector<TelemetryAttitudeFrame> attitude_frames;  ///< those the samples refer to
+  std::vector<TelemetryCovariance> covariances;         ///< in file order
 };
 
 /// Both telemetries on one epoch (a's, else b's), samples concatenated (b shifted onto it),

@@ -91,6 +91,8 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
   if (renormalised)
     events.push_back({0.0, 0, "attitude: " + std::to_string(renormalised) +
                                   " quaternion(s) not of unit norm (by more than 1e-6), normalised", true});
+  Eigen::Quaterniond previous_raw = Eigen::Quaterniond::Identity();
+  bool have_raw = false;
   for (size_t i : sortedIndices(tm, keep, "attitude", events)) {
     const TelemetrySample& s = tm.samples[i];
     Eigen::Quaterniond q = s.q_body_from_eci.normalized();
@@ -103,10 +105,13 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
                                            angle * 206264.80624709636, out.line.back())});
       continue;
     }
-    if (!out.q_body_from_eci.empty() && q.coeffs().dot(out.q_body_from_eci.back().coeffs()) < 0.0) {
+    // A flip is a pair of neighbouring samples AS WRITTEN with q.q' < 0 (counted against the
+    // previous raw sample); continuity is made against the previous sample as kept.
+    if (have_raw && q.coeffs().dot(previous_raw.coeffs()) < 0.0) ++flips;
+    previous_raw = q;
+    have_raw = true;
+    if (!out.q_body_from_eci.empty() && q.coeffs().dot(out.q_body_from_eci.back().coeffs()) < 0.0)
       q.coeffs() = -q.coeffs();
-      ++flips;
-    }
     out.t_s.push_back(s.t_s);
     out.q_body_from_eci.push_back(q);
     out.line.push_back(s.line);

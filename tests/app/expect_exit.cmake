@@ -1,10 +1,17 @@
 # cmake -P helper for CLI tests: runs a command and checks its exit status EXACTLY (ctest's
 # WILL_FAIL only knows "non-zero") and regexes on stderr and stdout.
 #   cmake -DCMD=<exe> "-DARGS=a;b" -DEXPECT_RC=2 [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
-#         -P expect_exit.cmake
+#         [-DREQUIRE=path] -P expect_exit.cmake
+# REQUIRE: data the test needs from outside the repository (../shared); when it is absent the
+# script prints "VIZIR_SKIP: ..." (tests set SKIP_REGULAR_EXPRESSION "VIZIR_SKIP:") and passes.
 # tests/app/CMakeLists.txt include()s every tests/app/*.cmake to define tests; included (not
 # run with -P) this file defines nothing.
 if(NOT CMAKE_SCRIPT_MODE_FILE)
+  return()
+endif()
+
+if(DEFINED REQUIRE AND NOT EXISTS "${REQUIRE}")
+  message(STATUS "VIZIR_SKIP: ${REQUIRE} is absent")
   return()
 endif()
 

@@ -1,25 +1,32 @@
 # vizir-cli replay / synth-telemetry / guidance --format: exit codes and messages on the CCSDS
-# test files (tests/data/ccsds, Orekit, Apache-2.0), and a synthesise -> replay round trip.
-set(VIZIR_CCSDS ${VIZIR_TEST_DATA}/ccsds)
+# test files (../shared/data/ccsds, Orekit, Apache-2.0: read where they are, skipped when
+# absent), and a synthesise -> replay round trip.
+set(VIZIR_CCSDS ${PROJECT_SOURCE_DIR}/../shared/data/ccsds)
+function(vizir_cli_expect_ccsds name rc stderr_regex)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI} "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
+                   "-DEXPECT_STDERR=${stderr_regex}" -DREQUIRE=${VIZIR_CCSDS} -P ${VIZIR_EXPECT_EXIT})
+  set_tests_properties(${name} PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "VIZIR_SKIP:")
+endfunction()
 set(VIZIR_DEMO ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
 set(VIZIR_TM_OUT ${CMAKE_CURRENT_BINARY_DIR})
 
-vizir_cli_expect(cli_replay_iss 0 "position: 25 samples, period 3600 s, 1 run" replay
+vizir_cli_expect_ccsds(cli_replay_iss 0 "position: 25 samples, period 3600 s, 1 run" replay
                  ${VIZIR_CCSDS}/ISS.resampled.truncated.txt --step 60 --out ${VIZIR_TM_OUT}/iss_replay.csv)
-vizir_cli_expect(cli_replay_aem_earth 0 "attitude: 13 samples, period 0.5 s" replay
+vizir_cli_expect_ccsds(cli_replay_aem_earth 0 "attitude: 13 samples, period 0.5 s" replay
                  ${VIZIR_CCSDS}/AEMExample04.txt --out ${VIZIR_TM_OUT}/aem_replay.csv)
 # Two files on one epoch (the OEM's, 2017; the AEM is of 2021): the span is years, so a 1 h step.
-vizir_cli_expect(cli_replay_oem_and_aem 0 "attitude: 13 samples" replay
+vizir_cli_expect_ccsds(cli_replay_oem_and_aem 0 "attitude: 13 samples" replay
                  ${VIZIR_CCSDS}/OEMExample5.txt --attitude ${VIZIR_CCSDS}/AEMExample04.txt
                  --step 3600 --out ${VIZIR_TM_OUT}/both_replay.csv)
-vizir_cli_expect(cli_replay_too_many_rows 2 "output rows from t = 0.* give a larger --step" replay
+vizir_cli_expect_ccsds(cli_replay_too_many_rows 2 "output rows from t = 0.* give a larger --step" replay
                  ${VIZIR_CCSDS}/OEMExample5.txt --attitude ${VIZIR_CCSDS}/AEMExample04.txt
                  --out ${VIZIR_TM_OUT}/never.csv)
-vizir_cli_expect(cli_replay_mars_oem 2 "OEMExample1\\.txt:10: CENTER_NAME = MARS BARYCENTER: unsupported centre body"
+vizir_cli_expect_ccsds(cli_replay_mars_oem 2 "OEMExample1\\.txt:10: CENTER_NAME = MARS BARYCENTER: the centre is not the Earth"
                  replay ${VIZIR_CCSDS}/OEMExample1.txt --out ${VIZIR_TM_OUT}/never.csv)
-vizir_cli_expect(cli_replay_mars_aem 2 "AEM-wrong-keyword\\.txt:11: CENTER_NAME" replay
+vizir_cli_expect_ccsds(cli_replay_mars_aem 2 "AEM-wrong-keyword\\.txt:11: CENTER_NAME" replay
                  ${VIZIR_CCSDS}/AEM-wrong-keyword.txt --out ${VIZIR_TM_OUT}/never.csv)
-vizir_cli_expect(cli_replay_bad_smooth 2 "--smooth: expected auto or none" replay
+vizir_cli_expect_ccsds(cli_replay_bad_smooth 2 "--smooth: expected auto or none" replay
                  ${VIZIR_CCSDS}/ISS.resampled.truncated.txt --smooth maybe --out ${VIZIR_TM_OUT}/never.csv)
 vizir_cli_expect(cli_replay_missing 2 "no_such\\.csv: cannot read the file" replay
                  ${VIZIR_TEST_DATA}/no_such.csv --out ${VIZIR_TM_OUT}/never.csv)

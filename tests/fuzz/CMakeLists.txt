@@ -13,3 +13,20 @@ if(VIZIR_FUZZ)
   target_link_libraries(scenario_fuzzer PRIVATE vizir_core)
   target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
+
+# The same for the telemetry readers (CCSDS KVN and XML, telemetry CSV): telemetry_fuzz.cpp,
+# seeded from the project's own telemetry writers' kind of files (tests/data/telemetry) and, when
+# present, the real CCSDS files beside the project (../shared/data/ccsds).
+add_executable(telemetry_fuzz_replay telemetry_fuzz.cpp replay_main.cpp)
+target_link_libraries(telemetry_fuzz_replay PRIVATE vizir_core)
+set(VIZIR_FUZZ_TELEMETRY_SEEDS ${PROJECT_SOURCE_DIR}/tests/data/telemetry)
+if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/data/ccsds)
+  list(APPEND VIZIR_FUZZ_TELEMETRY_SEEDS ${PROJECT_SOURCE_DIR}/../shared/data/ccsds)
+endif()
+add_test(NAME telemetry_fuzz_smoke COMMAND telemetry_fuzz_replay --mutations 20000 ${VIZIR_FUZZ_TELEMETRY_SEEDS})
+set_tests_properties(telemetry_fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+if(VIZIR_FUZZ)
+  add_executable(telemetry_fuzzer telemetry_fuzz.cpp)
+  target_link_libraries(telemetry_fuzzer PRIVATE vizir_core)
+  target_link_options(telemetry_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()

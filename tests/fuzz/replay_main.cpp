@@ -1,13 +1,16 @@
-// Deterministic fuzz smoke test for the ordinary build (no libFuzzer): feeds the fuzz target
-// every file under the given directories, then N seeded mutations of them (bit flips,
-// truncations, byte insertions and deletions, JSON-token and number substitutions).
-// Usage: scenario_fuzz_replay [--mutations N] [--seed S] DIR_OR_FILE...
+// Fuzz smoke test for the ordinary build (no libFuzzer): feeds the fuzz target every file under
+// the given directories, then N seeded mutations of them (bit flips, truncations, byte
+// insertions and deletions, JSON/CCSDS-token and number substitutions). The seed is fresh each
+// run (printed first), or --seed S, or the environment's VIZIR_FUZZ_SEED: the same seed
+// replays the same mutations on every platform.
+// Usage: *_fuzz_replay [--mutations N] [--seed S] DIR_OR_FILE...
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -34,7 +37,12 @@ const char* const kTokens[] = {
     "\"kind\"", "\"track\"", "\"orthodromic\"", "\"curve\"", "\"area\"", "\"stereo\"",
     "\"keplerian\"", "\"sun_synchronous\"", "\"optimal\"", "\"route_following\"", "\"zero_pitch\"",
     "\"points_deg\"", "\"duration_s\"", "\"wheels\"", "\"drag\"", "\"\\u0000\"", "\"\\ud800\"",
-    "[[0,0],[0,0]]", "[1,0,0]", "{}", "[]"};
+    "[[0,0],[0,0]]", "[1,0,0]", "{}", "[]",
+    // CCSDS KVN / XML and telemetry CSV
+    "\n", " = ", "META_START\n", "META_STOP\n", "DATA_START\n", "DATA_STOP\n", "COVARIANCE_START\n",
+    "COVARIANCE_STOP\n", "EPOCH = ", "COMMENT ", "2016-12-31T23:59:60.5", "2000-366T00:00:00", "1e-320",
+    "QUATERNION_TYPE = FIRST\n", "ATTITUDE_TYPE = SPIN\n", "REF_FRAME = TOD\n", "<", ">", "</", "<![CDATA[",
+    "&amp;", ",", ",,", "nan", "inf"};
 
 std::string readFile(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -85,7 +93,8 @@ std::string mutate(std::string s, Rng& rng) {
 
 int main(int argc, char** argv) {
   size_t mutations = 20000;
-  uint64_t seed = 20260320;
+  uint64_t seed = std::random_device{}() * 0x100000000ULL + std::random_device{}();
+  if (const char* env = std::getenv("VIZIR_FUZZ_SEED")) seed = std::strtoull(env, nullptr, 10);
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -108,14 +117,17 @@ int main(int argc, char** argv) {
     } else if (std::filesystem::is_regular_file(p)) {
       corpus.push_back(readFile(p));
     } else {
-      std::fprintf(stderr, "scenario_fuzz_replay: no such file or directory: %s\n", in.c_str());
+      std::fprintf(stderr, "%s: no such file or directory: %s\n", argv[0], in.c_str());
       return 2;
     }
   }
   if (corpus.empty()) {
-    std::fprintf(stderr, "scenario_fuzz_replay: no input files\n");
+    std::fprintf(stderr, "%s: no input files\n", argv[0]);
     return 2;
   }
+  std::printf("%s: seed %llu (VIZIR_FUZZ_SEED=%llu or --seed repeats this run)\n", argv[0],
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed));
+  std::fflush(stdout);
   for (const auto& c : corpus)
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(c.data()), c.size());
   Rng rng{seed};
@@ -123,7 +135,7 @@ int main(int argc, char** argv) {
     const std::string m = mutate(corpus[rng.below(corpus.size())], rng);
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(m.data()), m.size());
   }
-  std::printf("scenario_fuzz_replay: %zu files, %zu mutations, no failure\n", corpus.size(),
-              mutations);
+  std::printf("%s: %zu files, %zu mutations, no failure (seed %llu)\n", argv[0], corpus.size(), mutations,
+              static_cast<unsigned long long>(seed));
   return 0;
 }

@@ -155,8 +155,9 @@ TEST(AemFrame, OtherBodyFramesAreRefusedNamingLineAndKeyword) {
 }
 
 TEST(AemFrame, BodyInRefFrameANamesRefFrameA) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   // AEMExample04's frames swapped: REF_FRAME_A the tracker, REF_FRAME_B the inertial frame.
-  std::ifstream in(source("tests/data/ccsds/AEMExample04.txt"));
+  std::ifstream in(test::sharedCcsds("AEMExample04.txt"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const size_t a = text.find("REF_FRAME_A"), b = text.find("REF_FRAME_B");
   ASSERT_NE(a, std::string::npos);
@@ -172,8 +173,9 @@ TEST(AemFrame, BodyInRefFrameANamesRefFrameA) {
 }
 
 TEST(AemFrame, ScBodyFilesAreTheBodyAsRead) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   for (const char* f : {"AEMExample04.txt"}) {
-    const Telemetry raw = readAem(source(std::string("tests/data/ccsds/") + f));
+    const Telemetry raw = readAem(test::sharedCcsds(f));
     ASSERT_FALSE(raw.attitude_frames.empty());
     EXPECT_EQ(attitudeFrameKind(raw.attitude_frames[0].name), AttitudeFrameKind::Body) << raw.attitude_frames[0].name;
     for (const std::optional<Eigen::Quaterniond>& mount :
@@ -188,9 +190,10 @@ TEST(AemFrame, ScBodyFilesAreTheBodyAsRead) {
 }
 
 TEST(AemFrame, MergingKeepsEachFilesFrames) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   // A camera AEM merged after a body AEM: only the camera samples go through the mount.
   const MountedPlan& m = mounted();
-  const Telemetry sc = readAem(source("tests/data/ccsds/AEMExample04.txt"));
+  const Telemetry sc = readAem(test::sharedCcsds("AEMExample04.txt"));
   const Telemetry cam = readAem(tempFile("merge.aem", m.aem()), m.options());
   const Telemetry both = attitudeToBody(mergeTelemetry(sc, cam), m.mount);
   ASSERT_EQ(both.samples.size(), sc.samples.size() + cam.samples.size());

@@ -1,10 +1,11 @@
-// CCSDS OEM / AEM readers on the Orekit test files (tests/data/ccsds, Apache-2.0, SOURCE.md),
+// CCSDS OEM / AEM readers on the Orekit test files (../shared/data/ccsds, Apache-2.0, SOURCE.md),
 // time systems, frames, refusals with line numbers, and our writers' round trips.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 
+#include "core/frames/celestial_frames.hpp"
 #include "core/frames/earth_rotation.hpp"
 #include "core/frames/eci_ecef.hpp"
 #include "core/telemetry/aem.hpp"
@@ -17,12 +18,13 @@
 namespace vizir {
 namespace {
 
-std::string data(const std::string& name) { return std::string(VIZIR_SOURCE_DIR) + "/tests/data/ccsds/" + name; }
+std::string data(const std::string& name) { return test::sharedCcsds(name); }
 
 using test::errorOf;
 using test::tempFile;
 
 TEST(CcsdsOem, IssFileLoadsWithItsEpochsAndStates) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   const Telemetry tm = readOem(data("ISS.resampled.truncated.txt"));
   ASSERT_EQ(tm.samples.size(), 25u);
   ASSERT_TRUE(tm.epoch_utc);
@@ -40,12 +42,14 @@ TEST(CcsdsOem, IssFileLoadsWithItsEpochsAndStates) {
 }
 
 TEST(CcsdsOem, OrekitGcrfFileLoads) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   const Telemetry tm = readOem(data("OEMExample5.txt"));
   ASSERT_EQ(tm.samples.size(), 49u);
   EXPECT_NEAR(tm.samples[1].t_s, 1800.0, 1e-6);
 }
 
 TEST(Ccsds, MarsCentredFilesAreRefusedAtTheirCentreLine) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   EXPECT_NE(errorOf([] { readOem(data("OEMExample1.txt")); }).find("OEMExample1.txt:10: CENTER_NAME = MARS BARYCENTER"), std::string::npos);
   EXPECT_NE(errorOf([] { readOem(data("OEM-ephemeris-number-format-error.txt")); }).find(":9: CENTER_NAME"), std::string::npos);
   for (const char* f : {"AEMExample01.txt", "AEMExample02.txt", "AEMExample10.txt", "AEM-wrong-keyword.txt"})
@@ -53,10 +57,11 @@ TEST(Ccsds, MarsCentredFilesAreRefusedAtTheirCentreLine) {
 }
 
 TEST(Ccsds, BrokenFilesNameTheirLine) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   CcsdsReadOptions o;
   o.allow_any_center = true;  // read past the centre to reach the deliberate errors
   EXPECT_NE(errorOf([&] { readOem(data("OEM-ephemeris-number-format-error.txt"), o); })
-                .find(":44: 'this-is-not-a-number' is not a number"), std::string::npos);
+                .find(":44: Z = 'this-is-not-a-number': not a number"), std::string::npos);
   EXPECT_NE(errorOf([&] { readAem(data("AEM-wrong-keyword.txt"), o); })
                 .find(":24: WRONG_KEYWORD: unknown AEM metadata keyword"), std::string::npos);
   // The valid Mars files load when allowed: every block, all lines.
@@ -67,26 +72,30 @@ TEST(Ccsds, BrokenFilesNameTheirLine) {
 }
 
 TEST(CcsdsAem, QuaternionOrderAndDirectionFromTheMetadata) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   // AEMExample04: EARTH, EME2000 -> SC_BODY_1, A2B, QUATERNION_TYPE FIRST, QUATERNION/DERIVATIVE.
   const Telemetry tm = readAem(data("AEMExample04.txt"));
   ASSERT_EQ(tm.samples.size(), 13u);
   EXPECT_NEAR(tm.samples[12].t_s, 6.0, 1e-6);
-  const Eigen::Quaterniond& q = tm.samples[0].q_body_from_eci;  // conj(Q): A2B (aem.hpp)
-  EXPECT_DOUBLE_EQ(q.w(), 0.488615);
-  EXPECT_DOUBLE_EQ(q.x(), 0.402157);
-  EXPECT_DOUBLE_EQ(q.z(), -0.511111);
+  // conj(Q): A2B (aem.hpp), then EME2000 -> GCRF by the frame bias (celestial_frames.hpp).
+  const Eigen::Quaterniond q_bias(R_frame_from_gcrf(CelestialFrame::Eme2000, JulianDate2{2451545.0, 0.0}, JulianDate2{}));
+  const Eigen::Quaterniond q_file = Eigen::Quaterniond(0.488615, -0.402157, -0.581628, 0.511111).conjugate();
+  const Eigen::Quaterniond& q = tm.samples[0].q_body_from_eci;
+  EXPECT_LT((q.coeffs() - (q_file * q_bias).coeffs()).norm(), 1e-15);
+  EXPECT_NEAR(q.angularDistance(q_file), 23.15e-3 / 206264.806, 0.05e-3 / 206264.806);  // the 23 mas bias
   // AEMExample01 has QUATERNION_TYPE LAST: "0.56748 0.03146 0.45689 0.68427" -> w = 0.68427.
   CcsdsReadOptions o;
   o.allow_any_center = true;
   const Telemetry mars = readAem(data("AEMExample01.txt"), o);
-  EXPECT_DOUBLE_EQ(mars.samples[0].q_body_from_eci.w(), 0.68427);
-  EXPECT_DOUBLE_EQ(mars.samples[0].q_body_from_eci.x(), -0.56748);
+  const Eigen::Quaterniond q_mars = mars.samples[0].q_body_from_eci * q_bias.conjugate();
+  EXPECT_NEAR(q_mars.w(), 0.68427, 1e-15);
+  EXPECT_NEAR(q_mars.x(), -0.56748, 1e-15);
   // B2A gives the conjugate, i.e. Q itself.
   std::ifstream in(data("AEMExample04.txt"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("= A2B"), 5, "= B2A");
   const Telemetry b2a = readAem(tempFile("b2a.aem", text));
-  EXPECT_DOUBLE_EQ(b2a.samples[0].q_body_from_eci.x(), -0.402157);
+  EXPECT_NEAR((b2a.samples[0].q_body_from_eci * q_bias.conjugate()).x(), -0.402157, 1e-15);
 }
 
 std::string oneLineOem(const std::string& frame, const std::string& scale, const std::string& epoch) {
@@ -113,8 +122,14 @@ TEST(CcsdsOem, TimeSystemsUtcTaiTtGps) {
 TEST(CcsdsOem, FramesEciItrfAndRefusals) {
   CcsdsReadOptions o;
   o.epoch_utc = *utcToJulianDate(*parseUtcIso8601("2022-01-17T12:00:00"));
-  for (const char* f : {"EME2000", "ICRF", "GCRF", "J2000"})
+  for (const char* f : {"ICRF", "GCRF"})
     EXPECT_DOUBLE_EQ(readOem(tempFile("f.oem", oneLineOem(f, "UTC", "2022-01-17T12:00:10")), o).samples[0].r_eci_m.x(), 7e6);
+  // EME2000 (and its alias J2000) is not GCRF: the frame bias moves 7000 km by ~0.78 m.
+  for (const char* f : {"EME2000", "J2000"}) {
+    const TelemetrySample e = readOem(tempFile("f.oem", oneLineOem(f, "UTC", "2022-01-17T12:00:10")), o).samples[0];
+    EXPECT_NEAR((e.r_eci_m - Eigen::Vector3d(7e6, 0, 0)).norm(), 0.78, 0.02) << f;
+    EXPECT_NEAR(e.r_eci_m.norm(), 7e6, 1e-8) << f;
+  }
   // ITRF: rotated into ECI with the Earth's rotation at that instant, velocity transported.
   const TelemetrySample s = readOem(tempFile("f.oem", oneLineOem("ITRF2014", "UTC", "2022-01-17T12:00:10")), o).samples[0];
   const EarthRotation earth(*o.epoch_utc);
@@ -123,15 +138,16 @@ TEST(CcsdsOem, FramesEciItrfAndRefusals) {
   // the Earth's rotation is ~1e-5 m here (measured 9.9e-6 m).
   EXPECT_LT((s.r_eci_m - e.r_m).norm(), 1e-4);
   EXPECT_LT((s.v_eci_m_s - e.v_m_s).norm(), 1e-7);
-  EXPECT_NE(errorOf([&] { readOem(tempFile("f.oem", oneLineOem("TOD", "UTC", "2022-01-17T12:00:10")), o); })
-                .find(":8: REF_FRAME = TOD: unsupported frame"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readOem(tempFile("f.oem", oneLineOem("CIRF", "UTC", "2022-01-17T12:00:10")), o); })
+                .find(":8: REF_FRAME = CIRF: unsupported frame"), std::string::npos);
 }
 
 TEST(CcsdsAem, UnsupportedAttitudeTypeNamesLineAndKeyword) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   std::ifstream in(data("AEMExample04.txt"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("QUATERNION/DERIVATIVE"), 21, "EULER_ANGLE");
-  EXPECT_NE(errorOf([&] { readAem(tempFile("eul.aem", text)); }).find(":17: ATTITUDE_TYPE = EULER_ANGLE: unsupported attitude type"),
+  text.replace(text.find("QUATERNION/DERIVATIVE"), 21, "QUATERNION/SNAP");
+  EXPECT_NE(errorOf([&] { readAem(tempFile("eul.aem", text)); }).find(":17: ATTITUDE_TYPE = QUATERNION/SNAP: unsupported attitude type"),
             std::string::npos);
 }
 

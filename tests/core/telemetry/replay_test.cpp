@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tests/core/telemetry/telemetry_test_support.hpp"
 #include "core/earth/constants.hpp"
 #include "core/earth/moon.hpp"
 #include "core/earth/sun.hpp"
@@ -188,9 +189,10 @@ TEST(TelemetryReplay, InterpolationErrorBetweenExactSamples) {
 }
 
 TEST(TelemetryReplay, OrbitAwareReplayOfHourlyIssSamplesStaysOnTheOrbit) {
+  VIZIR_REQUIRE_SHARED_CCSDS();
   // Leave-one-out on the real ISS ephemeris: replay the samples every 2 h, compare at the odd
   // hours with the file's own (JSC) states; and check that the hourly replay never enters the Earth.
-  const Telemetry iss = readOem(std::string(VIZIR_SOURCE_DIR) + "/tests/data/ccsds/ISS.resampled.truncated.txt");
+  const Telemetry iss = readOem(test::sharedCcsds("ISS.resampled.truncated.txt"));
   Telemetry even = iss;
   even.samples.clear();
   for (size_t k = 0; k < iss.samples.size(); k += 2) even.samples.push_back(iss.samples[k]);

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 
 #include "core/util/errors.hpp"
@@ -28,4 +30,24 @@ inline std::string tempFile(const std::string& name, const std::string& text) {
   return path;
 }
 
+/// The whole file as text ("" when it cannot be read).
+inline std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// A file of ../shared/data/ccsds (real CCSDS files from Orekit's repository, read where they
+/// are: issue 13), e.g. "ISS.resampled.truncated.txt" or "orekit-corpus/AEMExample14.txt".
+inline std::string sharedCcsds(const std::string& name) {
+  return std::string(VIZIR_SHARED_DIR) + "/data/ccsds/" + name;
+}
+inline bool haveSharedCcsds() { return std::filesystem::is_directory(sharedCcsds("")); }
+
 }  // namespace vizir::test
+
+/// Skips the test (with the reason) when ../shared/data/ccsds is not beside the project.
+#define VIZIR_REQUIRE_SHARED_CCSDS()                                                        \
+  do {                                                                                      \
+    if (!::vizir::test::haveSharedCcsds())                                                  \
+      GTEST_SKIP() << ::vizir::test::sharedCcsds("") << " is absent (the shared test data)"; \
+  } while (0)

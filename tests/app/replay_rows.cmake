@@ -1,0 +1,35 @@
+# `replay OEMExample5.txt` (49 states every 1800 s, epochs to the microsecond): replay.csv has one
+# row per state and their t_s read back as written (issue 13: a 50th row at 86399.99999874 s and
+# 1e-8..1e-6 s errors before epochs were carried exactly).
+#   included: defines the test; cmake -DCLI= -DIN= -DOUT= -P replay_rows.cmake: runs it.
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  add_test(NAME cli_replay_rows_read_back
+           COMMAND ${CMAKE_COMMAND} -DCLI=${VIZIR_CLI} -DIN=${PROJECT_SOURCE_DIR}/../shared/data/ccsds/OEMExample5.txt
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/oem5_replay.csv -P ${CMAKE_CURRENT_LIST_FILE})
+  set_tests_properties(cli_replay_rows_read_back PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "VIZIR_SKIP:")
+  return()
+endif()
+if(NOT EXISTS "${IN}")
+  message(STATUS "VIZIR_SKIP: ${IN} is absent")
+  return()
+endif()
+execute_process(COMMAND ${CLI} replay ${IN} --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "replay exit ${rc}: ${err}")
+endif()
+file(STRINGS ${OUT} rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 50)
+  message(FATAL_ERROR "expected a header and 49 rows, got ${n} lines")
+endif()
+list(REMOVE_AT rows 0)
+set(k 0)
+foreach(row ${rows})
+  string(REGEX MATCH "^[^,]*" t "${row}")
+  math(EXPR want "${k} * 1800")
+  if(NOT t STREQUAL "${want}")
+    message(FATAL_ERROR "row ${k}: t_s = ${t}, written ${want}")
+  endif()
+  math(EXPR k "${k} + 1")
+endforeach()
+message(STATUS "ok: 49 rows, t_s = 0, 1800, ..., 86400 exactly")

@@ -1,0 +1,37 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<aem id="CCSDS_AEM_VERS" version="1.0">
+  <header>
+    <CREATION_DATE>2026-03-20T10:00:00</CREATION_DATE>
+    <ORIGINATOR>VIZIR</ORIGINATOR>
+  </header>
+  <body>
+    <segment>
+      <metadata>
+        <OBJECT_NAME>VIZIR</OBJECT_NAME>
+        <OBJECT_ID>VIZIR</OBJECT_ID>
+        <CENTER_NAME>EARTH</CENTER_NAME>
+        <REF_FRAME_A>GCRF</REF_FRAME_A>
+        <REF_FRAME_B>SC_BODY_1</REF_FRAME_B>
+        <ATTITUDE_DIR>A2B</ATTITUDE_DIR>
+        <TIME_SYSTEM>UTC</TIME_SYSTEM>
+        <START_TIME>2026-03-20T10:00:00</START_TIME>
+        <STOP_TIME>2026-03-20T10:00:01</STOP_TIME>
+        <ATTITUDE_TYPE>QUATERNION</ATTITUDE_TYPE>
+      </metadata>
+      <data>
+        <attitudeState>
+          <quaternionState>
+            <EPOCH>2026-03-20T10:00:00</EPOCH>
+            <quaternion><Q1>0.1</Q1><Q2>0.2</Q2><Q3>0.3</Q3><QC>0.927362</QC></quaternion>
+          </quaternionState>
+        </attitudeState>
+        <attitudeState>
+          <quaternionState>
+            <EPOCH>2026-03-20T10:00:01</EPOCH>
+            <quaternion><QC>0.924175</QC><Q1>0.1</Q1><Q2>0.2</Q2><Q3>0.31</Q3></quaternion>
+          </quaternionState>
+        </attitudeState>
+      </data>
+    </segment>
+  </body>
+</aem>

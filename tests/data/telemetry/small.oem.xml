@@ -1,0 +1,32 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<oem id="CCSDS_OEM_VERS" version="2.0">
+  <header>
+    <CREATION_DATE>2026-03-20T10:00:00</CREATION_DATE>
+    <ORIGINATOR>VIZIR</ORIGINATOR>
+  </header>
+  <body>
+    <segment>
+      <metadata>
+        <OBJECT_NAME>VIZIR</OBJECT_NAME>
+        <OBJECT_ID>VIZIR</OBJECT_ID>
+        <CENTER_NAME>EARTH</CENTER_NAME>
+        <REF_FRAME>GCRF</REF_FRAME>
+        <TIME_SYSTEM>UTC</TIME_SYSTEM>
+        <START_TIME>2026-03-20T10:00:00</START_TIME>
+        <STOP_TIME>2026-03-20T10:00:01</STOP_TIME>
+      </metadata>
+      <data>
+        <stateVector>
+          <EPOCH>2026-03-20T10:00:00</EPOCH>
+          <X>6978.137</X><Y>0</Y><Z>0</Z>
+          <X_DOT>0</X_DOT><Y_DOT>5.2</Y_DOT><Z_DOT>5.2</Z_DOT>
+        </stateVector>
+        <stateVector>
+          <EPOCH>2026-03-20T10:00:01</EPOCH>
+          <X>6978.135</X><Y>5.2</Y><Z>5.2</Z>
+          <X_DOT>-0.004</X_DOT><Y_DOT>5.2</Y_DOT><Z_DOT>5.2</Z_DOT>
+        </stateVector>
+      </data>
+    </segment>
+  </body>
+</oem>

@@ -117,6 +117,8 @@ CelestialFrame externalFrame(const std::string& path, const CcsdsField& f) {
 
 SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2, const CcsdsReadOptions& o,
                         std::optional<CcsdsField>& first_ts) {
+  if (const CcsdsField* c = findField(seg.meta, "CENTER_NAME"))  // first: the reason a Mars file is refused
+    checkCenter(m.path, KvnLine{c->line, "", c->key, c->value}, o);
   for (const CcsdsField& f : seg.meta) {
     if (!kMetaKeys.count(f.key)) kvnError(m.path, f.line, f.key + ": unknown AEM metadata keyword");
     if (v2 && kOnlyV1.count(f.key))
@@ -129,7 +131,6 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
   for (const char* k : {"OBJECT_NAME", "OBJECT_ID", "REF_FRAME_A", "REF_FRAME_B", "START_TIME", "STOP_TIME"})
     requireMeta(m, seg, k);
   SegmentMeta s;
-  if (const CcsdsField* c = findField(seg.meta, "CENTER_NAME")) checkCenter(m.path, KvnLine{c->line, "", c->key, c->value}, o);
   s.scale = segmentTimeSystem(m, seg, first_ts);
   for (const char* k : {"START_TIME", "STOP_TIME", "USEABLE_START_TIME", "USEABLE_STOP_TIME"})
     if (const CcsdsField* f = findField(seg.meta, k)) kvnInstant(m.path, f->line, f->value, s.scale);

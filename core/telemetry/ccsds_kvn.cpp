@@ -102,6 +102,10 @@ void checkCenter(const std::string& path, const KvnLine& l, const CcsdsReadOptio
 
 TimeSystem checkTimeSystem(const std::string& path, const KvnLine& l) {
   const auto ts = parseTimeSystem(l.value);
+  const std::string u = upper(l.value);
+  if (!ts && (u == "MRT" || u == "MET" || u == "SCLK"))
+    kvnError(path, l.number, "TIME_SYSTEM = " + l.value + ": times relative to a mission reference epoch that the file "
+                                                          "does not give (ODM 502.0-B-2 annex A): not supported");
   if (!ts)
     kvnError(path, l.number, "TIME_SYSTEM = " + l.value + ": unsupported time system (UTC, TAI, TT, GPS)");
   return *ts;

@@ -127,11 +127,11 @@ Telemetry oemTelemetry(const CcsdsMessage& m, const CcsdsReadOptions& options) {
   CcsdsTimeBase time(options);
   std::optional<CcsdsField> first_ts;
   for (const CcsdsSegment& seg : m.segments) {
+    if (const CcsdsField* c = findField(seg.meta, "CENTER_NAME"))  // first: the reason a Mars file is refused
+      checkCenter(m.path, KvnLine{c->line, "", c->key, c->value}, options);
     for (const CcsdsField& f : seg.meta)
       if (!kMetaKeys.count(f.key)) kvnError(m.path, f.line, f.key + ": unknown OEM metadata keyword");
     for (const char* k : kMandatory) requireMeta(m, seg, k);
-    const CcsdsField& centre = requireMeta(m, seg, "CENTER_NAME");
-    checkCenter(m.path, KvnLine{centre.line, "", centre.key, centre.value}, options);
     const TimeSystem scale = segmentTimeSystem(m, seg, first_ts);
     for (const char* k : {"START_TIME", "STOP_TIME", "USEABLE_START_TIME", "USEABLE_STOP_TIME"})
       if (const CcsdsField* f = findField(seg.meta, k)) kvnInstant(m.path, f->line, f->value, scale);

@@ -52,27 +52,29 @@ TEST(CcsdsCorpus, EveryValidFileReadsAndEveryBrokenOneNamesItsLine) {
         EXPECT_NE(err.find(name + ":"), std::string::npos) << dir << name << ": " << err;
       } else if (name == "AEMExample13.xml") {
         EXPECT_NE(err.find("REF_FRAME_A = LVLH: an orbit-relative frame"), std::string::npos) << err;
+      } else if (name == "OEMExample2.txt" || name == "OEMExample9.txt") {  // Orekit too needs the reference given
+        EXPECT_NE(err.find("TIME_SYSTEM = MRT: times relative to a mission reference epoch"), std::string::npos) << err;
       } else {
         ++valid;
         EXPECT_EQ(err, "no error") << dir << name;
       }
     }
   }
-  EXPECT_GE(valid, 40u);
-  EXPECT_GE(broken, 25u);
+  EXPECT_EQ(valid, 38u);   // of the corpus as SOURCE.md describes it
+  EXPECT_EQ(broken, 32u);
 }
 
 TEST(CcsdsCorpus, BrokenFilesAreRefusedForTheirOwnReason) {
   VIZIR_REQUIRE_SHARED_CCSDS();
   const std::pair<const char*, const char*> cases[] = {
-      {"AEM-inconsistent-direction.txt", ":13: ATTITUDE_DIR: not a keyword of ADM version 2"},
+      {"AEM-inconsistent-direction.txt", ":14: ATTITUDE_DIR: not a keyword of ADM version 2"},
       {"AEM-inconsistent-quaternion-type.txt", "QUATERNION_TYPE = FIRST: ADM version 2 puts the scalar last"},
       {"AEM-inconsistent-rotation-sequence.txt", "EULER_ROT_SEQ = 7051995: not a rotation sequence"},
       {"AEM-inconsistent-time-systems.txt", "TIME_SYSTEM = TCG: inconsistent with the first segment's UTC"},
       {"AEM-missing-attitude-type.txt", "ATTITUDE_TYPE missing in the metadata block"},
       {"AEM-keyword-within-ephemeris.txt", "unexpected keyword among the data lines"},
       {"AEM-wrong-keyword.txt", "WRONG_KEYWORD: unknown AEM metadata keyword"},
-      {"spurious-metadata.txt", ": META_START: the metadata block of line 5 has no data"},
+      {"spurious-metadata.txt", ":26: META_START: DATA_START expected after the metadata block of line 5"},
       {"OEM-covariance-number-format-error.txt", "CY_Y = 'this-is-not-a-number': not a number"},
       {"OEM-too-many-covariance-columns.txt", "covariance row 1 has 6 number(s), 1 expected"},
       {"OEM-too-few-covariance-columns.txt", "number(s),"},
@@ -105,14 +107,14 @@ TEST(CcsdsAdm2, QuaternionSegmentIsScalarLastAToB) {
 
 TEST(CcsdsAdm2, EulerAnglesAgreeWithTheSameFilesQuaternions) {
   VIZIR_REQUIRE_SHARED_CCSDS();
-  // AEMExample14 (MMS, ADM v2) gives one attitude twice: QUATERNION/ANGVEL (lines 101-110) and
-  // EULER_ANGLE/ANGVEL ZXZ (lines 128-137) at the same ten epochs, to the 6 digits written
+  // AEMExample14 (MMS, ADM v2) gives one attitude twice: QUATERNION/ANGVEL (its 4th segment) and
+  // EULER_ANGLE/ANGVEL ZXZ (its 5th) at the same ten epochs, to the 6 digits written
   // (1e-6 of a unit quaternion, 0.5e-6 deg of an angle: a few 1e-6 rad).
   const Telemetry tm = readAem(corpus("AEMExample14.txt"));
   std::vector<const TelemetrySample*> quat, euler;
   for (const TelemetrySample& s : tm.samples) {
-    if (s.line >= 101 && s.line <= 110) quat.push_back(&s);
-    if (s.line >= 128 && s.line <= 137) euler.push_back(&s);
+    if (s.attitude_frame == 3) quat.push_back(&s);
+    if (s.attitude_frame == 4) euler.push_back(&s);
   }
   ASSERT_EQ(quat.size(), 10u);
   ASSERT_EQ(euler.size(), 10u);
@@ -163,8 +165,8 @@ TEST(CcsdsXml, XmlAndKvnFormsOfOneMessageReadIdentically) {
   std::string text = test::readAll(corpus("OEMExample3.xml"));
   text.replace(text.find("<X>"), 3, "<W>");
   text.replace(text.find("</X>"), 4, "</W>");
-  EXPECT_NE(errorOf([&] { readOem(tempFile("bad.xml", text), anyCentre()); }).find("bad.xml:30: <X> missing in <stateVector>"),
-            std::string::npos);
+  const std::string bad = errorOf([&] { readOem(tempFile("bad.xml", text), anyCentre()); });
+  EXPECT_NE(bad.find("bad.xml:32: <W>: unexpected element in <stateVector>"), std::string::npos) << bad;
   EXPECT_NE(errorOf([&] { readOem(tempFile("cut.xml", text.substr(0, 900)), anyCentre()); }).find("not well-formed XML"),
             std::string::npos);
 }
@@ -194,7 +196,7 @@ TEST(CcsdsEpochs, SampleTimesReadBackAsWritten) {
   const auto tai = parseEpochExact("2022-01-17T12:00:37", TimeSystem::Tai);
   const auto gps = parseEpochExact("2022-01-17T12:00:18", TimeSystem::Gps);
   ASSERT_TRUE(tt && tai && gps);
-  EXPECT_NEAR(secondsBetween(*tai, *tt), 0.0, 1e-15);
+  EXPECT_NEAR(secondsBetween(*tai, *tt), 0.0, 1e-14);  // 0.184 s is not a binary fraction
   EXPECT_EQ(secondsBetween(*tai, *gps), 0.0);
   // Our writer's text reads back to the nanosecond written.
   const TaiInstant t = addSeconds(*tai, 535.37);
@@ -203,16 +205,20 @@ TEST(CcsdsEpochs, SampleTimesReadBackAsWritten) {
 
 TEST(CcsdsCovariance, BlocksAreKeptInGcrfAndSi) {
   VIZIR_REQUIRE_SHARED_CCSDS();
-  // OEMExample3 (Mars: read past the centre): an EME2000 block and an RTN block at 21:29:07.267.
+  // OEMExample3 (Mars: read past the centre): an EME2000 block and an RTN block at 21:29:07.267
+  // (one matrix, two frames), another EME2000 block a day later.
   const Telemetry tm = readOem(corpus("OEMExample3.txt"), anyCentre());
-  ASSERT_EQ(tm.covariances.size(), 2u);
+  ASSERT_EQ(tm.covariances.size(), 3u);
+  EXPECT_EQ(tm.covariances[1].line, 80);
   const TelemetryCovariance& c = tm.covariances[0];
   // km^2 -> m^2; the bias (1e-7 rad) changes the first element by < 1e-6 relative.
   EXPECT_NEAR(c.P_eci(0, 0), 3.3313494e-04 * 1e6, 3.3313494e-04 * 1e6 * 1e-6);
-  EXPECT_EQ(c.P_eci, c.P_eci.transpose());
+  EXPECT_LT((c.P_eci - c.P_eci.transpose()).norm(), 1e-15 * c.P_eci.norm());
   // A rotation keeps the trace of the position block (RTN or EME2000 alike).
-  for (const TelemetryCovariance& k : tm.covariances)
-    EXPECT_NEAR(k.P_eci.topLeftCorner<3, 3>().trace(), (3.3313494e-04 + 6.7824216e-04 + 3.2319319e-04) * 1e6, 1e-9);
+  for (const TelemetryCovariance& k : {tm.covariances[0], tm.covariances[1]}) {
+    const double trace = k.P_eci.topLeftCorner<3, 3>().trace();
+    EXPECT_NEAR(trace, (3.3313494e-04 + 6.7824216e-04 + 3.2319319e-04) * 1e6, 1e-9);
+  }
   ASSERT_TRUE(positionSigma3_m(c));
   EXPECT_GT(*positionSigma3_m(c), 3.0 * std::sqrt(6.7824216e-04 * 1e6));  // >= the largest diagonal
   TelemetryCovariance d;

@@ -31,13 +31,18 @@ TEST(CcsdsOem, IssFileLoadsWithItsEpochsAndStates) {
   EXPECT_EQ(formatUtcIso8601(*tm.epoch_utc), "2022-01-17T12:00:00.000000Z");
   EXPECT_NEAR(tm.samples.front().t_s, 0.0, 1e-6);
   EXPECT_NEAR(tm.samples.back().t_s, 86400.0, 1e-6);  // 2022-01-18T12:00:00, no leap second
+  // EME2000, so in GCRF through the frame bias: the file's values come back through it.
+  const Eigen::Matrix3d B = R_frame_from_gcrf(CelestialFrame::Eme2000, JulianDate2{2451545.0, 0.0}, JulianDate2{});
+  const Eigen::Vector3d r0 = B * tm.samples.front().r_eci_m, v0 = B * tm.samples.front().v_eci_m_s;
+  const Eigen::Vector3d r1 = B * tm.samples.back().r_eci_m, v1 = B * tm.samples.back().v_eci_m_s;
   // First line: 545.284043961596 4217.457419990610 5288.809933277320 -7.63639664838008 ...
-  EXPECT_DOUBLE_EQ(tm.samples.front().r_eci_m.x(), 545284.043961596);
-  EXPECT_DOUBLE_EQ(tm.samples.front().r_eci_m.z(), 5288809.933277320);
-  EXPECT_DOUBLE_EQ(tm.samples.front().v_eci_m_s.x(), -7636.39664838008);
+  EXPECT_NEAR(r0.x(), 545284.043961596, 1e-8);
+  EXPECT_NEAR(r0.z(), 5288809.933277320, 1e-8);
+  EXPECT_NEAR(v0.x(), -7636.39664838008, 1e-11);
   // Last line: -686.092044989599 -4188.202787453680 -5317.900983066790 7.60432652821943 ...
-  EXPECT_DOUBLE_EQ(tm.samples.back().r_eci_m.y(), -4188202.787453680);
-  EXPECT_DOUBLE_EQ(tm.samples.back().v_eci_m_s.x(), 7604.32652821943);
+  EXPECT_NEAR(r1.y(), -4188202.787453680, 1e-8);
+  EXPECT_NEAR(v1.x(), 7604.32652821943, 1e-11);
+  EXPECT_GT((tm.samples.front().r_eci_m - r0).norm(), 0.3);  // the bias moved it (0.79 m at most)
   EXPECT_EQ(tm.samples.front().line, 40);
 }
 
@@ -79,7 +84,7 @@ TEST(CcsdsAem, QuaternionOrderAndDirectionFromTheMetadata) {
   EXPECT_NEAR(tm.samples[12].t_s, 6.0, 1e-6);
   // conj(Q): A2B (aem.hpp), then EME2000 -> GCRF by the frame bias (celestial_frames.hpp).
   const Eigen::Quaterniond q_bias(R_frame_from_gcrf(CelestialFrame::Eme2000, JulianDate2{2451545.0, 0.0}, JulianDate2{}));
-  const Eigen::Quaterniond q_file = Eigen::Quaterniond(0.488615, -0.402157, -0.581628, 0.511111).conjugate();
+  const Eigen::Quaterniond q_file = Eigen::Quaterniond(0.488615, -0.402157, 0.581628, 0.511111).conjugate();
   const Eigen::Quaterniond& q = tm.samples[0].q_body_from_eci;
   EXPECT_LT((q.coeffs() - (q_file * q_bias).coeffs()).norm(), 1e-15);
   EXPECT_NEAR(q.angularDistance(q_file), 23.15e-3 / 206264.806, 0.05e-3 / 206264.806);  // the 23 mas bias
@@ -127,7 +132,7 @@ TEST(CcsdsOem, FramesEciItrfAndRefusals) {
   // EME2000 (and its alias J2000) is not GCRF: the frame bias moves 7000 km by ~0.78 m.
   for (const char* f : {"EME2000", "J2000"}) {
     const TelemetrySample e = readOem(tempFile("f.oem", oneLineOem(f, "UTC", "2022-01-17T12:00:10")), o).samples[0];
-    EXPECT_NEAR((e.r_eci_m - Eigen::Vector3d(7e6, 0, 0)).norm(), 0.78, 0.02) << f;
+    EXPECT_NEAR((e.r_eci_m - Eigen::Vector3d(7e6, 0, 0)).norm(), 0.751, 0.002) << f;  // along X: 0.75 of the 0.79
     EXPECT_NEAR(e.r_eci_m.norm(), 7e6, 1e-8) << f;
   }
   // ITRF: rotated into ECI with the Earth's rotation at that instant, velocity transported.

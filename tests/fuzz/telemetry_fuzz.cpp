@@ -2,8 +2,9 @@
 // the ordinary build, ctest telemetry_fuzz_smoke): every input goes through the CCSDS KVN
 // structure as an OEM and as an AEM, the NDM/XML reader when it looks like XML, each followed by
 // its interpreter, and the telemetry CSV reader. Each may read the input or refuse it, but only
-// with an InputError whose message names the file; a read result must hold samples at finite
-// times. Anything else (another exception, a crash, a hang) fails the run.
+// with an InputError whose message names the file; a read result must hold samples, and a CCSDS
+// one at finite times (epochs are parsed; the CSV reader passes "nan"/"inf" on to the replay's
+// checks, telemetry_csv.hpp). Anything else (another exception, a crash, a hang) fails the run.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -26,12 +27,13 @@ namespace {
 }
 
 template <class F>
-void expectReadOrRefused(const char* reader, const std::string& path, const std::string& input, F&& f) {
+void expectReadOrRefused(const char* reader, const std::string& path, const std::string& input, F&& f,
+                         bool finite_times = true) {
   try {
     const vizir::Telemetry tm = f();
     if (tm.samples.empty()) fail(reader, "read, but no sample", input);
     for (const vizir::TelemetrySample& s : tm.samples)
-      if (!std::isfinite(s.t_s)) fail(reader, "read, but a sample time is not finite", input);
+      if (finite_times && !std::isfinite(s.t_s)) fail(reader, "read, but a sample time is not finite", input);
   } catch (const vizir::InputError& e) {
     if (std::string(e.what()).find(path) == std::string::npos) fail(reader, std::string("message without the file: ") + e.what(), input);
   } catch (const std::exception& e) {
@@ -55,6 +57,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The CSV reader reads a file: one per process, rewritten for each input.
   static const std::string csv = "/tmp/vizir_telemetry_fuzz_" + std::to_string(getpid()) + ".csv";
   std::ofstream(csv, std::ios::binary | std::ios::trunc) << text;
-  expectReadOrRefused("CSV", csv, text, [&] { return vizir::readTelemetryCsv(csv); });
+  expectReadOrRefused("CSV", csv, text, [&] { return vizir::readTelemetryCsv(csv); }, false);
   return 0;
 }

@@ -175,7 +175,9 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
     s.scalar_first = v == "FIRST";
   } else if (v2) {
     s.scalar_first = false;
-  } else if (s.type->kind == Kind::Quaternion && std::string(s.type->name) != "QUATERNION_RATE" && !seg.named_quaternion) {
+  } else if (s.type->kind == Kind::Quaternion && std::string(s.type->name) == "QUATERNION_RATE") {
+    s.scalar_first = false;  // optional for this type in v1; unset it means LAST (as Orekit reads it)
+  } else if (s.type->kind == Kind::Quaternion && !seg.named_quaternion) {
     kvnError(m.path, t.line, "QUATERNION_TYPE missing in the metadata (ADM version 1 needs it for ATTITUDE_TYPE = " +
                                  t.value + ")");
   }

@@ -25,8 +25,10 @@ endif()
 # Valid files we refuse, and why (a regex on stderr).
 set(reason_AEMExample08.txt "REF_FRAME_A = STARTRACKER_2: unsupported attitude frame")  # not the body
 set(reason_AEMExample13.xml "REF_FRAME_A = LVLH: an orbit-relative frame")  # needs the orbit
-set(reason_OEMExample7.txt.pre ":[0-9]+: REF_FRAME missing")  # a fragment Orekit's test completes
-set(reason_OEMExample7.txt.post ":1: not an OEM")                 # the other half
+set(reason_OEMExample7.txt.pre ":[0-9]+: META_STOP missing")  # a fragment Orekit's test completes
+set(reason_OEMExample7.txt.post ":1: no time column")           # its other half (not a message)
+set(reason_OEMExample2.txt "TIME_SYSTEM = MRT: times relative to a mission reference epoch")  # Orekit
+set(reason_OEMExample9.txt "TIME_SYSTEM = MRT: times relative to a mission reference epoch")  # too needs it given
 
 file(MAKE_DIRECTORY "${OUT}")
 file(GLOB top LIST_DIRECTORIES false "${CORPUS}/*")

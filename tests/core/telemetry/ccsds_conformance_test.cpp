@@ -120,7 +120,7 @@ TEST(CcsdsAdm2, EulerAnglesAgreeWithTheSameFilesQuaternions) {
   ASSERT_EQ(euler.size(), 10u);
   for (size_t k = 0; k < 10; ++k) {
     EXPECT_EQ(quat[k]->t_s, euler[k]->t_s);
-    EXPECT_LT(angleBetween(quat[k]->q_body_from_eci, euler[k]->q_body_from_eci), 5e-6) << k;
+    EXPECT_LT(angleBetween(quat[k]->q_body_from_eci, euler[k]->q_body_from_eci), 3e-6) << k;  // measured 1.3e-6
   }
   // A 20 deg mistake in the convention (e.g. the angles' order reversed) would show.
   EXPECT_GT(angleBetween(quat[0]->q_body_from_eci, quat[1]->q_body_from_eci), 0.1);

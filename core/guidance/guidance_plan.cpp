@@ -217,10 +217,9 @@ GuidanceSample GuidancePlan::sample(const RouteGuidance& route, double t_s) cons
   out.residual_centre = residual(arr.centre);
   out.residual_left = residual(arr.left());
   out.residual_right = residual(arr.right());
-  const ImageQuality iq = imageQuality(earth, cam, pose, route.height_m);
-  out.smear_max_px = iq.smear_max_px;
-  const auto zq = zoneQuality(earth, cam, pose, route.reference_array, centreZone(arr), route.height_m);
-  out.line_rate_hz = zq ? zq->line_rate_hz : std::nan("");
+  out.line_speed_m_s = commandedLineSpeeds(earth, cam, pose, route.height_m);
+  out.line_rate_hz = out.line_speed_m_s[zoneIndex(cam, route.reference_array, centreZone(arr))] / cam.pixel_m;
+  out.smear_max_px = imageQuality(earth, cam, pose, route.height_m, out.line_speed_m_s).smear_max_px;
   return out;
 }
 

@@ -33,8 +33,11 @@ struct GuidanceSample {
   ImageVelocity residual_centre, residual_left, residual_right;
   /// Per-zone image quality of every array (core/imaging/image_quality.hpp): the worst smear,
   /// px (NaN if a zone's sights miss), and the line rate of the reference array's centre zone.
+  /// The camera's line speeds are the guidance's (commandedLineSpeeds); in a simulated sample
+  /// (core/simulation) they stay the guidance's, and the smear is that of the actual attitude.
   double smear_max_px = 0.0;
   double line_rate_hz = 0.0;
+  std::vector<double> line_speed_m_s;  ///< every zone's commanded line speed (zoneIndex order)
 };
 
 /// One stretch of guidance: a route, one leg/strip/look of a route (several entries with the same

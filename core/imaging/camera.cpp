@@ -1,5 +1,9 @@
 #include "core/imaging/camera.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace vizir {
 
 FocalPoint DetectorArray::zoneCentre(int k) const {
@@ -11,6 +15,16 @@ std::pair<FocalPoint, FocalPoint> DetectorArray::zoneEdges(int k) const {
   const double width = 2.0 * half_length_m / zones;
   const double z0 = centre.z_m - half_length_m + k * width;
   return {{centre.x_m, z0}, {centre.x_m, z0 + width}};
+}
+
+int DetectorArray::zoneOf(const FocalPoint& fp) const {
+  const double u = (fp.z_m - (centre.z_m - half_length_m)) / (2.0 * half_length_m) * zones;
+  return std::clamp(static_cast<int>(std::floor(u)), 0, zones - 1);
+}
+
+double Camera::smear_px(double residual_m_s, double line_speed_m_s) const {
+  if (!(line_speed_m_s > 0.0)) return std::isnan(line_speed_m_s) ? line_speed_m_s : std::numeric_limits<double>::infinity();
+  return std::abs(residual_m_s) * tdi_stages / line_speed_m_s;
 }
 
 Camera Camera::fromSpec(const CameraSpec& spec) {

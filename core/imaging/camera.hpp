@@ -5,7 +5,8 @@
 // charge moves along x (the columns) at the line period T = d / V* (002 eq 1.1). A compensation
 // zone is an equal share of the array with its own transfer rate, matched to the IMV at its
 // centre (002 §4.2, fig 4.1). Smear during the accumulation time m T, in pixels, is the residual
-// IMV times m T / d = residual * m / V*; the requirement is 0.3-0.5 px (002 §1.2).
+// IMV times m T / d, T = d / V_line the zone's line period: residual * m / V_line (002 §1.2,
+// models.md §1; the requirement is 0.3-0.5 px). core/imaging/image_quality.hpp applies it.
 #pragma once
 
 #include <string>
@@ -27,6 +28,8 @@ struct DetectorArray {
   FocalPoint zoneCentre(int k) const;
   /// Edges of zone k: (left, right).
   std::pair<FocalPoint, FocalPoint> zoneEdges(int k) const;
+  /// The zone a point of the array's line lies in (clamped to [0, zones - 1]).
+  int zoneOf(const FocalPoint& fp) const;
 };
 
 struct Camera {
@@ -39,8 +42,10 @@ struct Camera {
   static Camera fromSpec(const CameraSpec& spec);
   double linePeriod_s() const { return pixel_m / image_speed_m_s; }       ///< 002 eq 1.1
   double accumulationTime_s() const { return tdi_stages * linePeriod_s(); }
-  /// Smear in pixels over the accumulation time for a residual image speed.
-  double smear_px(double residual_m_s) const { return residual_m_s * accumulationTime_s() / pixel_m; }
+  /// Smear in pixels over the accumulation time m T of charge moving at line_speed_m_s
+  /// (T = d / V_line, 002 eq 1.1): |residual| m T / d = |residual| m / V_line; infinite when the
+  /// charge does not move forward (V_line <= 0). The one definition of smear (image_quality.hpp).
+  double smear_px(double residual_m_s, double line_speed_m_s) const;
 };
 
 }  // namespace vizir

@@ -9,6 +9,7 @@
 #include "core/earth/constants.hpp"
 #include "core/earth/ray_ellipsoid.hpp"
 #include "core/frames/eci_ecef.hpp"
+#include "core/imaging/image_quality.hpp"
 #include "core/imaging/sight.hpp"
 #include "core/simulation/plan_reference.hpp"
 #include "core/util/errors.hpp"
@@ -78,10 +79,11 @@ SimRow actualRow(const GuidancePlan& plan, const GeographicLib::Geodesic& geodes
   row.imv_error_centre = minus(a.residual_centre, g.residual_centre);
   row.imv_error_left = minus(a.residual_left, g.residual_left);
   row.imv_error_right = minus(a.residual_right, g.residual_right);
-  double worst = 0.0;
-  for (const ImageVelocity& v : {a.residual_centre, a.residual_left, a.residual_right})
-    worst = std::max({worst, std::abs(v.vx_m_s), std::abs(v.vz_m_s)});
-  row.smear_px = std::isnan(a.residual_centre.vx_m_s) ? kNaN : cam.smear_px(worst);
+  // The camera's line rates are the guidance's (it commands them); the image moves with the
+  // actual attitude: image_quality.hpp's one definition of smear.
+  a.line_speed_m_s = g.line_speed_m_s;
+  a.line_rate_hz = g.line_rate_hz;
+  a.smear_max_px = imageQuality(earth, cam, pose, route.height_m, g.line_speed_m_s).smear_max_px;
   row.loop = s;
   return row;
 }
@@ -96,7 +98,7 @@ void accumulate(SimFigures& f, const SimRow& r, long* missed) {
       f.max_imv_long_error_m_s = std::max(f.max_imv_long_error_m_s, std::abs(v.vx_m_s));
       f.max_imv_trans_error_m_s = std::max(f.max_imv_trans_error_m_s, std::abs(v.vz_m_s));
     }
-    if (!std::isnan(r.smear_px)) f.max_smear_px = std::max(f.max_smear_px, r.smear_px);
+    if (!std::isnan(r.actual.smear_max_px)) f.max_smear_px = std::max(f.max_smear_px, r.actual.smear_max_px);
   }
   const double h = r.loop.wheel_momentum_N_m_s.size() ? r.loop.wheel_momentum_N_m_s.cwiseAbs().maxCoeff() : 0.0;
   f.max_wheel_momentum_N_m_s = std::max(f.max_wheel_momentum_N_m_s, h);
@@ -108,6 +110,12 @@ struct StretchClock {
 };
 
 }  // namespace
+
+SimRow simulatedRow(const GuidancePlan& plan, const RouteGuidance& route,
+                    const Eigen::Quaterniond& q_cam_from_body, const ClosedLoopSample& sample) {
+  const Ellipsoid& earth = plan.environment().ellipsoid();
+  return actualRow(plan, GeographicLib::Geodesic(earth.a_m(), earth.f()), route, q_cam_from_body, sample);
+}
 
 std::vector<RouteSimulation> simulateStretches(const Mission& mission, const GuidancePlan& plan,
                                                const std::vector<const RouteGuidance*>& stretches,

@@ -14,7 +14,10 @@
 //     pointing_error_m is the geodesic distance on the ellipsoid (GeographicLib Geodesic
 //     Inverse) between its geodetic foot point and the guidance target's;
 //   - the actual residual IMV at the reference array's centre and edges (exact IMV of the actual
-//     attitude and rate, core/imaging/sight.hpp) and the IMV error = actual - guidance there.
+//     attitude and rate, core/imaging/sight.hpp) and the IMV error = actual - guidance there;
+//   - the camera's line rates as the guidance commands them (line_rate_hz, guidance.csv's at the
+//     same time) and the smear of the actual image motion against them, over every array and
+//     zone (smear_max_px; core/imaging/image_quality.hpp, the guidance's own definition).
 // A boresight (actual, or on a slew the guidance's) that misses the Earth gives no ground point:
 // those fields are NaN (empty in CSV). Figures are kept per stretch; mission_figures.hpp combines
 // them. The route analysis (000 §3.3-3.5) and the actuator check are made for imaging stretches
@@ -46,15 +49,19 @@ struct SimRow {
   ClosedLoopSample loop;
   double pointing_error_m = 0.0;
   ImageVelocity imv_error_centre, imv_error_left, imv_error_right;  ///< actual - guidance, m/s
-  double smear_px = 0.0;  ///< of the largest actual residual IMV at the array's centre and edges
 };
+
+/// One closed-loop sample on `route` as a row: the actual camera state in guidance.csv's terms,
+/// the smear of the actual image motion at the guidance's line rates (actual.smear_max_px).
+SimRow simulatedRow(const GuidancePlan& plan, const RouteGuidance& route,
+                    const Eigen::Quaterniond& q_cam_from_body, const ClosedLoopSample& sample);
 
 /// Simulated maxima of one stretch (over its rows; attitude/rate over every control instant).
 struct SimFigures {
   double max_pointing_error_m = 0.0;
   double max_imv_long_error_m_s = 0.0;   ///< |dVx| at the centre and both edges
   double max_imv_trans_error_m_s = 0.0;  ///< |dVz|
-  double max_smear_px = 0.0;
+  double max_smear_px = 0.0;  ///< of actual.smear_max_px
   double max_attitude_error_rad = 0.0;
   double max_rate_error_rad_s = 0.0;
   double saturated_fraction = 0.0;  ///< share of the duration with saturated control periods

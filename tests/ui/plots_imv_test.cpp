@@ -104,8 +104,13 @@ class PlotsImvTest : public QObject {
     const RouteOutcome& o = demo_->routes[0];
     const GuidanceSample s = o.plan->sample(*o.guidance, 575.0);
     QVERIFY(std::abs(mid.dvx_mm_s - s.residual_centre.vx_m_s * 1e3) < 1e-9);
-    // Smear = |residual| m / V*: 128 stages at 50 mm/s.
-    QVERIFY(std::abs(mid.smear_long_px - std::abs(mid.dvx_mm_s) * 128 / 50.0) < 1e-9);
+    // Smear = |Vx - V_line| m / V_line, 128 stages, V_line the line speed commanded to the
+    // centre cell's zone (the only zone): the centre's own Vx, so no longitudinal smear there;
+    // at the ends it is the edges' lag, as guidance.csv's smear_max_px counts it.
+    QVERIFY(std::abs(mid.line_speed_mm_s - (50.0 + mid.dvx_mm_s)) < 1e-9);
+    QVERIFY(mid.smear_long_px < 1e-9);
+    const ImvCell& end = f.arrays[0].cells.back();
+    QVERIFY(std::abs(end.smear_long_px - std::abs(end.dvx_mm_s - mid.dvx_mm_s) * 128 / mid.line_speed_mm_s) < 1e-9);
     qInfo("t = 575 s: max smear longitudinal %.3f px, transverse %.3f px", f.maxSmearLong_px(),
           f.maxSmearTrans_px());
     QCOMPARE(imvFieldAt(*demo_, 650.0).route, -1);  // between routes

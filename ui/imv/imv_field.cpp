@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/imaging/image_quality.hpp"
 #include "core/imaging/sight.hpp"
 
 namespace vizir::ui {
@@ -35,7 +36,8 @@ ImvField imvFieldAt(const ComputeResult& r, double t_s, int cellsPerArray) {
   const Camera& cam = o.plan->environment().camera();
   const Ellipsoid& earth = o.plan->environment().ellipsoid();
   const int n = std::max(2, cellsPerArray);
-  for (const DetectorArray& arr : cam.arrays) {
+  for (int ai = 0; ai < static_cast<int>(cam.arrays.size()); ++ai) {
+    const DetectorArray& arr = cam.arrays[ai];
     ImvArrayField a;
     a.name = QString::fromStdString(arr.name);
     a.x_mm = arr.centre.x_m * 1e3;
@@ -47,12 +49,13 @@ ImvField imvFieldAt(const ComputeResult& r, double t_s, int cellsPerArray) {
       c.x_mm = fp.x_m * 1e3;
       c.z_mm = fp.z_m * 1e3;
       if (const auto v = imvAt(earth, pose, fp, cam.focal_length_m, o.guidance->height_m)) {
-        c.valid = true;
-        const double dvx = v->vx_m_s - cam.image_speed_m_s;
-        c.dvx_mm_s = dvx * 1e3;
+        const double v_line = s.line_speed_m_s.at(zoneIndex(cam, ai, arr.zoneOf(fp)));
+        c.valid = !std::isnan(v_line);
+        c.dvx_mm_s = (v->vx_m_s - cam.image_speed_m_s) * 1e3;
         c.vz_mm_s = v->vz_m_s * 1e3;
-        c.smear_long_px = std::abs(cam.smear_px(dvx));
-        c.smear_trans_px = std::abs(cam.smear_px(v->vz_m_s));
+        c.line_speed_mm_s = v_line * 1e3;
+        c.smear_long_px = cam.smear_px(v->vx_m_s - v_line, v_line);
+        c.smear_trans_px = cam.smear_px(v->vz_m_s, v_line);
       }
       a.cells.push_back(c);
     }

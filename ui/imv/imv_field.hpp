@@ -1,7 +1,9 @@
 // The residual image motion over every detector array at one instant: the sampled pose of the
-// route being imaged, and core/imaging's exact IMV (imvAt) at cells along each array. Residuals
-// are Vx - V* (longitudinal) and Vz (transverse); the smear over the accumulation time, in pixels,
-// is Camera::smear_px (002 §1.2), to be held to 0.3-0.5 px.
+// route being imaged, and core/imaging's exact IMV (imvAt) at cells along each array. The IMV
+// shown is Vx - V* (longitudinal) and Vz (transverse); the smear over the accumulation time, in
+// pixels, is core/imaging/image_quality.hpp's: the residual against the line speed the guidance
+// commands to the cell's compensation zone (Vx at the zone's centre), Camera::smear_px (002 §1.2,
+// to be held to 0.3-0.5 px), the definition of guidance.csv's smear_max_px.
 #pragma once
 
 #include <QString>
@@ -14,8 +16,9 @@ namespace vizir::ui {
 struct ImvCell {
   double x_mm = 0.0, z_mm = 0.0;  ///< focal-plane point (cell centre)
   bool valid = false;             ///< false when the ray misses the Earth
-  double dvx_mm_s = 0.0, vz_mm_s = 0.0;
-  double smear_long_px = 0.0, smear_trans_px = 0.0;  ///< |residual| over m T, pixels
+  double dvx_mm_s = 0.0, vz_mm_s = 0.0;  ///< Vx - V*, Vz
+  double line_speed_mm_s = 0.0;          ///< the commanded line speed of the cell's zone
+  double smear_long_px = 0.0, smear_trans_px = 0.0;  ///< |Vx - V_line|, |Vz| over m T, pixels
 };
 
 struct ImvArrayField {

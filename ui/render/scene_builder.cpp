@@ -40,13 +40,6 @@ CameraPose poseOf(const GuidanceSample& g) {
   return {g.ecef.r_m, g.ecef.v_m_s, g.q_cam_from_ecef.toRotationMatrix(), g.w_cam_ecef_rad_s};
 }
 
-double worstResidual_m_s(const GuidanceSample& g) {
-  double worst = 0.0;
-  for (const ImageVelocity& v : {g.residual_centre, g.residual_left, g.residual_right})
-    if (std::isfinite(v.vx_m_s)) worst = std::max(worst, std::hypot(v.vx_m_s, v.vz_m_s));
-  return worst;
-}
-
 }  // namespace
 
 Rgb smearColour(double smear_px, double scale) {
@@ -162,10 +155,10 @@ void SceneBuilder::addGuidanceSwath(SceneState& s, const SceneStretch& st, doubl
     const CameraPose pose = poseOf(g);
     const auto l = sightAt(env_->ellipsoid(), pose, a.left(), cam.focal_length_m, r.height_m);
     const auto rr = sightAt(env_->ellipsoid(), pose, a.right(), cam.focal_length_m, r.height_m);
-    if (!l || !rr) continue;
+    if (!l || !rr || std::isnan(g.smear_max_px)) continue;
     s.swath.left_ecef_m.push_back(lifted(l->point_ecef_m, options_.line_lift_m * 0.5));
     s.swath.right_ecef_m.push_back(lifted(rr->point_ecef_m, options_.line_lift_m * 0.5));
-    s.swath.smear_px.push_back(cam.smear_px(worstResidual_m_s(g)));
+    s.swath.smear_px.push_back(g.smear_max_px);
   }
 }
 
@@ -181,10 +174,10 @@ void SceneBuilder::addSimulatedSwath(SceneState& s, const RouteSimulation& sim, 
     const CameraPose pose = poseOf(row.actual);
     const auto l = sightAt(env_->ellipsoid(), pose, a.left(), cam.focal_length_m, height_m);
     const auto r = sightAt(env_->ellipsoid(), pose, a.right(), cam.focal_length_m, height_m);
-    if (!l || !r || !std::isfinite(row.smear_px)) continue;
+    if (!l || !r || std::isnan(row.actual.smear_max_px)) continue;
     s.swath.left_ecef_m.push_back(lifted(l->point_ecef_m, options_.line_lift_m * 0.5));
     s.swath.right_ecef_m.push_back(lifted(r->point_ecef_m, options_.line_lift_m * 0.5));
-    s.swath.smear_px.push_back(row.smear_px);
+    s.swath.smear_px.push_back(row.actual.smear_max_px);
   }
 }
 
@@ -248,14 +241,12 @@ SceneState SceneBuilder::at(double t_s, SceneDrive drive) const {
     s.overlay.push_back("route " + std::to_string(r.route_index) + " '" + r.name + "', law " +
                         toString(law) + (simulated ? ", closed loop" : ""));
     if (drive == SceneDrive::Simulation && !simulated) s.overlay.back() += " (not simulated: guidance)";
-    const Camera& cam = env_->camera();
     s.overlay.push_back(fmt("off-nadir %.2f deg   roll %.2f  pitch %.2f deg",
                             g.off_nadir_rad * kRadToDeg, g.angles.roll_rad * kRadToDeg,
                             g.angles.pitch_rad * kRadToDeg));
     s.overlay.push_back(fmt("residual IMV centre %.3g / %.3g mm/s, smear %.3f px",
                             g.residual_centre.vx_m_s * 1e3, g.residual_centre.vz_m_s * 1e3,
-                            cam.smear_px(std::hypot(g.residual_centre.vx_m_s,
-                                                    g.residual_centre.vz_m_s))));
+                            g.smear_max_px));
   }
   addBoresight(s, sc.R_ecef_from_eci, sc.ecef.r_m);
   return s;

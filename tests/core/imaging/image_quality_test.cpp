@@ -24,11 +24,13 @@ struct Nadir {
     pose.R_cam_from_ecef = R_ecef_from_cam.transpose();
     pose.w_cam_ecef_rad_s = {0.0, -7000.0 / 500e3 + cam.image_speed_m_s / cam.focal_length_m, 0.0};
   }
+  /// The line speeds the pose itself commands (the guidance's own verdict).
+  std::vector<double> matched() const { return commandedLineSpeeds(earth, cam, pose, 0.0); }
 };
 
 TEST(ImageQuality, LineRateAndSmearFollowTheDefinitions) {
   const Nadir n(1);
-  const auto q = zoneQuality(n.earth, n.cam, n.pose, 0, 0, 0.0);
+  const auto q = zoneQuality(n.earth, n.cam, n.pose, 0, 0, 0.0, n.matched()[0]);
   ASSERT_TRUE(q);
   const auto c = imvAt(n.earth, n.pose, {0, 0}, n.cam.focal_length_m, 0.0);
   const auto l = imvAt(n.earth, n.pose, {0, -0.0729}, n.cam.focal_length_m, 0.0);
@@ -47,8 +49,8 @@ TEST(ImageQuality, ZonesCutTheLongitudinalResidual) {
   Nadir one(1), five(5);
   // A longitudinal gradient along the array: a rate about the boresight.
   one.pose.w_cam_ecef_rad_s.z() = five.pose.w_cam_ecef_rad_s.z() = 1e-3;
-  const ImageQuality q1 = imageQuality(one.earth, one.cam, one.pose, 0.0);
-  const ImageQuality q5 = imageQuality(five.earth, five.cam, five.pose, 0.0);
+  const ImageQuality q1 = imageQuality(one.earth, one.cam, one.pose, 0.0, one.matched());
+  const ImageQuality q5 = imageQuality(five.earth, five.cam, five.pose, 0.0, five.matched());
   ASSERT_EQ(q1.zones.size(), 1u);
   ASSERT_EQ(q5.zones.size(), 5u);
   double long1 = std::abs(q1.zones[0].long_left_m_s), long5 = 0.0;
@@ -71,7 +73,7 @@ TEST(ImageQuality, ASightOffTheEarthMakesItIncomplete) {
   Eigen::Matrix3d R_ecef_from_cam;
   R_ecef_from_cam << Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0);
   n.pose.R_cam_from_ecef = R_ecef_from_cam.transpose();
-  const ImageQuality q = imageQuality(n.earth, n.cam, n.pose, 0.0);
+  const ImageQuality q = imageQuality(n.earth, n.cam, n.pose, 0.0, n.matched());
   EXPECT_FALSE(q.complete);
   EXPECT_TRUE(std::isnan(q.smear_max_px));
   EXPECT_EQ(q.verdict, SmearVerdict::Fail);

@@ -111,8 +111,6 @@ std::vector<StripPlan> planStrips(const SegmentContext& ctx, int k, double* t_cl
 
 std::vector<RouteGuidance> buildAreaStrips(const SegmentContext& ctx, int k) {
   const RouteSpec& spec = ctx.mission.routes.at(k);
-  if (spec.law != LawKind::RouteFollowing)
-    throw InputError("law 'optimal' for area routes is not implemented in this build");
   double tc = 0.0;
   const std::vector<StripPlan> strips = planStrips(ctx, k, &tc);
   const Ellipsoid& earth = ctx.env.ellipsoid();

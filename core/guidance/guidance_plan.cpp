@@ -66,6 +66,7 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
                            "start_pitch_deg must be 0 and start_yaw_deg absent");
         rg.law = std::make_shared<ZeroPitchLaw>(env, roll, rg.t0_s, rg.t1_s, spec.vertical);
         break;
+      case LawKind::RouteFollowing:  // a path law: validation refuses it for tracks
       case LawKind::Alignment: {
         std::optional<double> yaw;
         if (spec.start_yaw_deg) yaw = *spec.start_yaw_deg * kDegToRad;
@@ -86,15 +87,10 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
                                                    rg.t0_s, rg.t1_s);
         break;
       }
-      default:
-        throw InputError("law 'route_following' is for path routes, not track routes");
     }
-  } else if (spec.kind == RouteKind::Orthodromic) {
-    if (spec.law != LawKind::RouteFollowing && spec.law != LawKind::Optimal)
-      throw InputError("orthodromic routes take law route_following or optimal");
-    if (spec.points_deg.size() != 2)
-      throw InputError("orthodromic routes through more than two points need slews between "
-                       "their legs, not implemented in this build: split it into routes");
+  } else {
+    // A two-point orthodromic route (the others, curve, area and stereo are path_segments.cpp's:
+    // isSegmentedRoute), law route_following or optimal (the pairs validation allows).
     const LatLonDeg& a = spec.points_deg[0];
     const LatLonDeg& b = spec.points_deg[1];
     auto curve = std::make_shared<GeodesicRoute>(env.ellipsoid(), a.lat_deg * kDegToRad,
@@ -116,8 +112,6 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
     rg.curve = curve;
     rg.height_m = spec.height_m;
     rg.law = law;
-  } else {
-    throw InputError("routes of this kind (curve, area, stereo) are not implemented in this build");
   }
   rg.track = sampleLaw(*rg.law, rg.t0_s, rg.t1_s, node_step_s);
   return rg;

@@ -49,8 +49,6 @@ StereoTimes planStereo(const SegmentContext& ctx, int k) {
 std::vector<RouteGuidance> buildStereoPair(const SegmentContext& ctx, int k,
                                            std::vector<double>* look_times_s) {
   const RouteSpec& spec = ctx.mission.routes.at(k);
-  if (spec.law != LawKind::RouteFollowing)
-    throw InputError("law 'optimal' for stereo routes is not implemented in this build");
   const StereoTimes st = planStereo(ctx, k);
   const Ellipsoid& earth = ctx.env.ellipsoid();
   // Segment along the ground track azimuth at the target, centred on it.

@@ -83,7 +83,7 @@ const CommandRegistration kReplay{Command{
     "replay", "telemetry in (CSV, CCSDS OEM/AEM), smoothed and interpolated motion out (CSV)",
     "usage: vizir-cli replay TELEMETRY [--attitude AEMFILE] [--scenario S] [--smooth auto|none]\n"
     "                        [--step S] [--max-gap-s G] [--out replay.csv]\n\n"
-    "TELEMETRY is a telemetry CSV (interfaces.md), a CCSDS OEM or a CCSDS AEM (KVN), told apart\n"
+    "TELEMETRY is a telemetry CSV (interfaces.md), a CCSDS OEM or a CCSDS AEM (KVN or XML), told apart\n"
     "by the first line; --attitude adds a second file (typically an AEM beside an OEM).\n"
     "--scenario supplies the epoch (t_s counts from it; needed to put relative CSV times on\n"
     "the calendar) and the camera mount: an AEM's SC_BODY_n attitude is the spacecraft body's,\n"

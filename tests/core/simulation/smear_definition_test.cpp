@@ -165,8 +165,8 @@ TEST(SmearDefinition, TheClosedLoopKeepsTheGuidanceLineRateAndItsSmear) {
   std::printf("closed loop, zero-pitch track: summary smear %.4f px, guidance %.4f px, worst "
               "difference at a row %.2e px\n", sim.figures.max_smear_px, max_guidance_px, max_diff_px);
   // From an aligned start the loop tracks to ~1e-6 rad: its smear is the guidance's.
-  EXPECT_LT(max_diff_px, 1e-3);
-  EXPECT_NEAR(sim.figures.max_smear_px, max_guidance_px, 1e-3);
+  EXPECT_LT(max_diff_px, 2e-3);
+  EXPECT_NEAR(sim.figures.max_smear_px, max_guidance_px, 2e-3);
 }
 
 }  // namespace

@@ -5,11 +5,9 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/telemetry_input.hpp"
-#include "core/io/atomic_file.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
-#include "core/telemetry/attitude_frame.hpp"
-#include "core/telemetry/replay_csv.hpp"
+#include "core/telemetry/replay_run.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir::cli {
@@ -26,47 +24,27 @@ int runReplay(const std::vector<std::string>& argv) {
   const Args args(argv, {"out", "step", "scenario", "smooth", "max-gap-s", "attitude"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli replay TELEMETRY --out replay.csv (see --help)");
-  std::optional<JulianDate2> epoch;
-  std::optional<Eigen::Quaterniond> q_cam_from_body;  // the scenario's mount, for INSTRUMENT_1
+  ReplayRunOptions o;
+  o.telemetry_path = args.positional()[0];
+  if (args.has("attitude")) o.attitude_path = args.require("attitude");
   if (args.has("scenario")) {
     const Mission mission = loadMission(args.require("scenario"));
-    epoch = missionEpochUtc(mission);
-    q_cam_from_body = cameraFromBody(mission.camera);
+    o.epoch_utc = missionEpochUtc(mission);
+    o.q_cam_from_body = cameraFromBody(mission.camera);  // the mount, for INSTRUMENT_1
   }
-  Telemetry tm = readAnyTelemetry(args.positional()[0], epoch);
-  if (args.has("attitude")) {
-    const Telemetry att = readAnyTelemetry(args.require("attitude"), epoch ? epoch : tm.epoch_utc);
-    tm = mergeTelemetry(std::move(tm), att);
-  }
-  tm = attitudeToBody(std::move(tm), q_cam_from_body, "give --scenario S (the mission the file belongs to)");
-  ReplayOptions options;
   const std::string smooth = args.value("smooth").value_or("auto");
   if (smooth != "auto" && smooth != "none")
     throw InputError("--smooth: expected auto or none, got '" + smooth + "'");
-  options.smooth = smooth == "auto";
-  if (args.has("max-gap-s")) options.max_gap_s = args.number("max-gap-s", 0.0, 1e-6, 1e9);
-  const TelemetryReplay replay = TelemetryReplay::build(tm, options);
-  double period = 1.0;
-  for (const ReplayBlockSummary* s : {&replay.positionSummary(), &replay.attitudeSummary()})
-    if (s->samples && s->period_s > 0.0) period = std::min(period == 1.0 ? s->period_s : period, s->period_s);
-  const double step = args.number("step", period, 1e-4, 86400.0);
-  const double rows = (replay.t1_s() - replay.t0_s()) / step;
-  if (rows > 2e7)
-    throw InputError("replay: " + std::to_string(static_cast<long long>(rows)) +
-                     " output rows from t = " + std::to_string(replay.t0_s()) + " to " +
-                     std::to_string(replay.t1_s()) + " s; give a larger --step");
-  AtomicOutputFile out(args.value("out").value_or("replay.csv"));
-  writeCsvHeader(out.stream(), replayCsvColumns());
-  std::optional<MissionClock> clock;
-  if (replay.epochUtc()) clock.emplace(*replay.epochUtc());
-  for (double t : outputTimes(replay.t0_s(), replay.t1_s(), step))
-    writeCsvRow(out.stream(), replayCsvRow(replay.at(t), clock ? &*clock : nullptr));
-  out.commit();
-  printSummary("position", replay.positionSummary());
-  printSummary("attitude", replay.attitudeSummary());
-  const size_t shown = std::min<size_t>(replay.events().size(), 200);
+  o.replay.smooth = smooth == "auto";
+  if (args.has("max-gap-s")) o.replay.max_gap_s = args.number("max-gap-s", 0.0, 1e-6, 1e9);
+  if (args.has("step")) o.step_s = args.number("step", 1.0, 1e-4, 86400.0);
+  o.out_path = args.value("out").value_or("replay.csv");
+  const ReplayRunReport report = vizir::runReplay(o);
+  printSummary("position", report.position);
+  printSummary("attitude", report.attitude);
+  const size_t shown = std::min<size_t>(report.events.size(), 200);
   for (size_t i = 0; i < shown; ++i) {
-    const ReplayEvent& e = replay.events()[i];
+    const ReplayEvent& e = report.events[i];
     if (e.whole_series) {
       std::fprintf(stderr, "replay: %s\n", e.message.c_str());
       continue;
@@ -74,8 +52,8 @@ int runReplay(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "replay: t = %.6f s%s: %s\n", e.t_s,
                  e.line ? (" (line " + std::to_string(e.line) + ")").c_str() : "", e.message.c_str());
   }
-  if (shown < replay.events().size())
-    std::fprintf(stderr, "replay: ... and %zu more\n", replay.events().size() - shown);
+  if (shown < report.events.size())
+    std::fprintf(stderr, "replay: ... and %zu more\n", report.events.size() - shown);
   return 0;
 }
 

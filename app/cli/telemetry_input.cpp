@@ -2,7 +2,6 @@
 
 #include <sstream>
 
-#include "core/telemetry/telemetry_file.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir::cli {
@@ -12,10 +11,6 @@ JulianDate2 missionEpochUtc(const Mission& mission) {
   const auto jd = cal ? utcToJulianDate(*cal) : std::nullopt;
   if (!jd) throw InputError("epoch_utc: '" + mission.epoch_utc + "' is not an ISO 8601 UTC time");
   return *jd;
-}
-
-Telemetry readAnyTelemetry(const std::string& path, const std::optional<JulianDate2>& epoch_utc) {
-  return readTelemetryFile(path, epoch_utc);
 }
 
 namespace {

@@ -1,5 +1,5 @@
-// Helpers the telemetry subcommands share: the scenario's epoch, and reading a telemetry file
-// of any supported kind (CSV, CCSDS OEM, CCSDS AEM; told apart by their first line).
+// Helpers the telemetry subcommands share: the scenario's epoch and the synthesiser's options
+// (reading a telemetry file of any kind: core/telemetry/telemetry_file.hpp).
 #pragma once
 
 #include <optional>
@@ -13,7 +13,6 @@
 namespace vizir::cli {
 
 JulianDate2 missionEpochUtc(const Mission& mission);
-Telemetry readAnyTelemetry(const std::string& path, const std::optional<JulianDate2>& epoch_utc);
 
 /// The synthesiser's options (t0/t1 left at 0): --period-s, --noise-position-m,
 /// --noise-velocity-m-s, --noise-attitude-arcsec, --gaps FROM:TO,..., --seed, --sign-flips.

@@ -16,6 +16,11 @@ class CsvRow {
   CsvRow& add(const std::string& text);
   CsvRow& empty();
   const std::string& text() const { return text_; }
+  /// Empties the row, keeping its buffer (one row object for a whole file).
+  void clear() {
+    text_.clear();
+    first_ = true;
+  }
 
  private:
   void sep() {

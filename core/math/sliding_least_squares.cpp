@@ -55,7 +55,8 @@ bool misfit(const std::vector<double>& t, const Eigen::MatrixXd& y, const std::v
   return false;
 }
 
-/// Fits [b, e) with robust rejection; marks rejected samples in `outlier`.
+/// Fits [b, e) with robust rejection; marks rejected samples in `outlier`, the flags of
+/// samples [b, e) (not of the whole series: a copy per segment would make the fit quadratic).
 SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, size_t b,
                       const Eigen::VectorXd& sigma, const SlidingOptions& o,
                       std::vector<char>& outlier) {
@@ -63,7 +64,7 @@ SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, 
   const std::vector<double> t(t_s.begin() + static_cast<std::ptrdiff_t>(b),
                               t_s.begin() + static_cast<std::ptrdiff_t>(b + n));
   std::vector<char> use(n);
-  for (size_t i = 0; i < n; ++i) use[i] = outlier[b + i] ? 0 : 1;
+  for (size_t i = 0; i < n; ++i) use[i] = outlier[i] ? 0 : 1;
   SlidingSegment seg;
   seg.begin = b;
   seg.end = b + n;
@@ -91,7 +92,7 @@ SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, 
   seg.smoothed = seg.rms_normalised <= o.fit_tolerance && !misfit(t, y, use, seg, sigma, o);
   if (seg.smoothed)
     for (size_t i = 0; i < n; ++i)
-      if (!use[i]) outlier[b + i] = 1;
+      if (!use[i]) outlier[i] = 1;
   return seg;
 }
 
@@ -115,13 +116,14 @@ SlidingFit slidingLeastSquares(const std::vector<double>& t_s,
   for (;;) {
     size_t e = std::min(n, b + length);
     if (n - e < min_pts) e = n;  // no short tail segment
-    std::vector<char> trial = out.outlier;
+    const auto first = out.outlier.begin() + static_cast<std::ptrdiff_t>(b);
+    std::vector<char> trial(first, first + static_cast<std::ptrdiff_t>(e - b));
     SlidingSegment seg = fitOne(t_s, local(b, e), b, noise_sigma, o, trial);
     if (!seg.smoothed && e - b >= 2 * min_pts) {
       length = std::max(min_pts, (e - b) / 2);
       continue;
     }
-    out.outlier = std::move(trial);
+    std::copy(trial.begin(), trial.end(), first);
     out.segments.push_back(std::move(seg));
     if (e == n) break;
     b = e - ov;

@@ -29,46 +29,76 @@ StateEci rk4(const StateEci& s, double h, const GravityJ2& g) {
   return withAcc(out, g);
 }
 
+int stepsOf(double h, double max_step_s) { return std::max(1, static_cast<int>(std::ceil(h / max_step_s))); }
+
 }  // namespace
 
 OrbitBlend::OrbitBlend(const std::vector<double>& t_s, const std::vector<StateEci>& states,
                        const GravityJ2& gravity, double max_step_s)
-    : t_(t_s) {
+    : gravity_(gravity), max_step_s_(max_step_s), t_(t_s) {
   if (t_.size() < 2 || states.size() != t_.size())
     throw InputError("orbit replay: need at least two position samples");
-  arcs_.resize(t_.size() - 1);
+  x_.reserve(t_.size());
+  for (const StateEci& s : states) x_.push_back(Node{s.r_m, s.v_m_s});
+  bool multi = false;
   for (size_t k = 0; k + 1 < t_.size(); ++k) {
     const double h = t_[k + 1] - t_[k];
     if (!(h > 0.0)) throw InputError("orbit replay: sample times must increase strictly");
-    const int steps = std::max(1, static_cast<int>(std::ceil(h / max_step_s)));
-    Arc& arc = arcs_[k];
-    arc.h_s = h / steps;
-    arc.fwd.resize(static_cast<size_t>(steps) + 1);
-    arc.bwd.resize(static_cast<size_t>(steps) + 1);
-    arc.fwd.front() = withAcc(states[k], gravity);
-    arc.bwd.back() = withAcc(states[k + 1], gravity);
+    multi |= stepsOf(h, max_step_s_) > 1;
+  }
+  if (!multi) return;
+  first_.resize(t_.size());  // first_[k + 1] - first_[k]: interval k's stored nodes
+  for (size_t k = 0; k + 1 < t_.size(); ++k) {
+    const int steps = stepsOf(t_[k + 1] - t_[k], max_step_s_);
+    first_[k + 1] = first_[k] + (steps > 1 ? 2 * static_cast<size_t>(steps) : 0);
+  }
+  nodes_.resize(first_.back());
+  for (size_t k = 0; k + 1 < t_.size(); ++k) {
+    const int steps = stepsOf(t_[k + 1] - t_[k], max_step_s_);
+    if (steps == 1) continue;
+    const double h_s = (t_[k + 1] - t_[k]) / steps;
+    Node* fwd = &nodes_[first_[k]];  // j = 1 .. steps
+    Node* bwd = fwd + steps;         // j = 0 .. steps - 1
+    StateEci f = sample(k), b = sample(k + 1);
     for (int j = 0; j < steps; ++j) {
-      arc.fwd[static_cast<size_t>(j) + 1] = rk4(arc.fwd[static_cast<size_t>(j)], arc.h_s, gravity);
-      const size_t b = static_cast<size_t>(steps - j);
-      arc.bwd[b - 1] = rk4(arc.bwd[b], -arc.h_s, gravity);
+      f = rk4(f, h_s, gravity_);
+      fwd[j] = Node{f.r_m, f.v_m_s};
+      b = rk4(b, -h_s, gravity_);
+      bwd[steps - 1 - j] = Node{b.r_m, b.v_m_s};
     }
   }
+}
+
+StateEci OrbitBlend::sample(size_t k) const {
+  return withAcc(StateEci{x_[k].r_m, x_[k].v_m_s, Eigen::Vector3d::Zero()}, gravity_);
+}
+
+StateEci OrbitBlend::node(size_t k, int steps, bool forward, size_t j) const {
+  const size_t last = static_cast<size_t>(steps);
+  if (forward && j == 0) return sample(k);
+  if (!forward && j == last) return sample(k + 1);
+  if (steps == 1) {  // not stored: the one step, as the build would have taken it
+    const double h_s = t_[k + 1] - t_[k];
+    return forward ? rk4(sample(k), h_s, gravity_) : rk4(sample(k + 1), -h_s, gravity_);
+  }
+  const Node& n = nodes_[first_[k] + (forward ? j - 1 : last + j)];
+  return withAcc(StateEci{n.r_m, n.v_m_s, Eigen::Vector3d::Zero()}, gravity_);
 }
 
 StateEci OrbitBlend::at(double t_s) const {
   const double t = std::clamp(t_s, t_.front(), t_.back());
   size_t k = static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
   k = std::clamp<size_t>(k, 1, t_.size() - 1) - 1;
-  const Arc& arc = arcs_[k];
   const double h = t_[k + 1] - t_[k], s = t - t_[k];
-  const size_t nodes = arc.fwd.size();
-  const size_t j = std::min(nodes - 2, static_cast<size_t>(s / arc.h_s));
-  const double u = s - double(j) * arc.h_s;
-  auto read = [&](const std::vector<StateEci>& a) {
-    return quinticHermite(a[j].r_m, a[j].v_m_s, a[j].a_m_s2, a[j + 1].r_m, a[j + 1].v_m_s,
-                          a[j + 1].a_m_s2, arc.h_s, u);
+  const int steps = stepsOf(h, max_step_s_);
+  const double h_s = h / steps;
+  const size_t j = std::min(static_cast<size_t>(steps) - 1, static_cast<size_t>(s / h_s));
+  const double u = s - double(j) * h_s;
+  auto read = [&](bool forward) {
+    const StateEci a = node(k, steps, forward, j), b = node(k, steps, forward, j + 1);
+    return quinticHermite(a.r_m, a.v_m_s, a.a_m_s2, b.r_m, b.v_m_s, b.a_m_s2, h_s, u);
   };
-  const Hermite3d f = read(arc.fwd), b = read(arc.bwd);
+  const Hermite3d f = read(true), b = read(false);
   const double tau = s / h;
   const double w = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
   const double dw = 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau) / h;

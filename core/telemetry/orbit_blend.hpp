@@ -8,6 +8,10 @@
 // positions would. Arcs are stored at the RK4 nodes and read by quintic Hermite on (r, v, a).
 // Accuracy is that of the force model over half the interval (measured in
 // tests/core/telemetry/orbit_blend_test.cpp: README).
+// Storage: the samples (t, r, v) and, for intervals longer than one RK4 step, the inner nodes
+// (r, v; a is gravity at r, recomputed when read). An interval of one step (dense telemetry,
+// e.g. 1 Hz) stores nothing more: its two RK4 steps are taken when it is read, the same
+// arithmetic as at build time, so ten days at 1 Hz take 56 bytes a sample, not ~380.
 #pragma once
 
 #include <vector>
@@ -29,12 +33,22 @@ class OrbitBlend {
   bool empty() const { return t_.empty(); }
 
  private:
-  struct Arc {
-    double h_s = 0.0;              ///< node spacing
-    std::vector<StateEci> fwd, bwd;  ///< at t_k + j h_s, j = 0 .. nodes-1
+  struct Node {
+    Eigen::Vector3d r_m, v_m_s;
   };
+  StateEci sample(size_t k) const;  ///< with its acceleration
+  /// Interval k's forward (from sample k) or backward (from sample k+1) arc at node j of
+  /// `steps` (0: at sample k), with its acceleration.
+  StateEci node(size_t k, int steps, bool forward, size_t j) const;
+
+  GravityJ2 gravity_{};
+  double max_step_s_ = 10.0;
   std::vector<double> t_;
-  std::vector<Arc> arcs_;
+  std::vector<Node> x_;  ///< the samples
+  /// Intervals of several steps: their first stored node in nodes_ (fwd j = 1..steps, then bwd
+  /// j = 0..steps-1); one-step intervals are not stored (first_.empty() when none is longer).
+  std::vector<size_t> first_;
+  std::vector<Node> nodes_;
 };
 
 }  // namespace vizir

@@ -57,12 +57,30 @@ const Run* findRun(const std::vector<Run>& rs, double t) {
 }  // namespace
 
 TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions& o) {
+  return build(tm, nullptr, o);
+}
+
+TelemetryReplay TelemetryReplay::build(Telemetry&& tm, const ReplayOptions& o) {
+  return build(tm, &tm.samples, o);
+}
+
+TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<TelemetrySample>* release,
+                                       const ReplayOptions& o) {
   requireBodyAttitude(tm);  // a camera attitude must have gone through the mount (attitude_frame.hpp)
   TelemetryReplay rp;
   rp.epoch_utc_ = tm.epoch_utc;
   if (rp.epoch_utc_) rp.clock_.emplace(*rp.epoch_utc_);
-  const PositionSeries pos = cleanPositions(tm, rp.events_);
-  const AttitudeSeries att = cleanAttitudes(tm, rp.events_);
+  o.progress(0.0, "cleaning");
+  PositionSeries pos = cleanPositions(tm, rp.events_);
+  AttitudeSeries att = cleanAttitudes(tm, rp.events_);
+  if (release) std::vector<TelemetrySample>().swap(*release);
+  // Progress: a sample smoothed and interpolated is one unit of work, either block.
+  const double total = double(pos.t_s.size() + att.t_s.size()) + 1.0;
+  auto step = [&](const char* stage, size_t done_before) {
+    return [&o, stage, done_before, total](size_t done) {
+      o.progress(0.05 + 0.95 * double(done_before + done) / total, stage);
+    };
+  };
   rp.has_pos_ = !pos.t_s.empty();
   rp.has_att_ = !att.t_s.empty();
   if (!rp.has_pos_ && !rp.has_att_) throw InputError(tm.source + ": no usable telemetry samples");
@@ -82,7 +100,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
       const std::vector<double> t(pos.t_s.begin() + static_cast<std::ptrdiff_t>(b),
                                   pos.t_s.begin() + static_cast<std::ptrdiff_t>(e));
       SmoothedPositions sm;
-      if (o.smooth) sm = smoothPositions(pos, b, e, o.smoothing, rp.events_);
+      if (o.smooth) sm = smoothPositions(pos, b, e, o.smoothing, rp.events_, step("positions", 0));
       else sm.x.assign(pos.x.begin() + static_cast<std::ptrdiff_t>(b), pos.x.begin() + static_cast<std::ptrdiff_t>(e));
       s.smoothed |= sm.smoothed;
       PositionRun run;
@@ -99,6 +117,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
         run.spline = CubicSpline3(t, r, d0, dn);
       }
       rp.pos_runs_.push_back(std::move(run));
+      o.progress(0.05 + 0.95 * double(e) / total, "positions");
     }
     for (size_t i = before; i < rp.events_.size(); ++i)
       s.outliers += rp.events_[i].message.find("outlier") != std::string::npos ? 1 : 0;
@@ -106,6 +125,8 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
     rp.t0_ = std::min(rp.t0_, pos.t_s.front());
     rp.t1_ = std::max(rp.t1_, pos.t_s.back());
   }
+  const size_t pos_done = pos.t_s.size();
+  pos = PositionSeries();  // no longer needed: its memory for the attitudes
   if (rp.has_att_) {
     ReplayBlockSummary& s = rp.att_summary_;
     s.samples = att.t_s.size();
@@ -115,7 +136,8 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
     for (auto [b, e] : runs(att.t_s, s.max_gap_s, "attitude", rp.events_)) {
       const std::vector<double> t(att.t_s.begin() + static_cast<std::ptrdiff_t>(b),
                                   att.t_s.begin() + static_cast<std::ptrdiff_t>(e));
-      const SmoothedAttitudes sm = o.smooth ? smoothAttitudes(att, b, e, o.smoothing, rp.events_)
+      const SmoothedAttitudes sm = o.smooth ? smoothAttitudes(att, b, e, o.smoothing, rp.events_,
+                                                              step("attitudes", pos_done))
                                             : rawAttitudes(att, b, e);
       s.smoothed |= sm.smoothed;
       AttitudeRun run;
@@ -123,6 +145,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
       run.t1 = t.back();
       run.spline = AttitudeSpline(t, sm.x, sm.smoothed);
       rp.att_runs_.push_back(std::move(run));
+      o.progress(0.05 + 0.95 * double(pos_done + e) / total, "attitudes");
     }
     for (size_t i = before; i < rp.events_.size(); ++i)
       s.outliers += rp.events_[i].message.find("outlier") != std::string::npos ? 1 : 0;
@@ -130,6 +153,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, const ReplayOptions&
     rp.t0_ = std::min(rp.t0_, att.t_s.front());
     rp.t1_ = std::max(rp.t1_, att.t_s.back());
   }
+  if (rp.clock_ && o.sky_table) rp.sky_ = SkyTable(*rp.clock_, rp.t0_, rp.t1_);
   std::stable_sort(rp.events_.begin(), rp.events_.end(),
                    [](const ReplayEvent& a, const ReplayEvent& b) {
                      if (a.whole_series != b.whole_series) return a.whole_series;  // summaries first
@@ -167,10 +191,15 @@ ReplaySample TelemetryReplay::at(double t_s) const {
     out.q_orbital_from_eci = q_orbital_from_frame_triad(out.eci.r_m, out.eci.v_m_s);
   }
   if (clock_ && out.has_orbital_frame) {
-    const JulianDate2 tt = clock_->tt(t_s);
     out.has_sky = true;
-    out.sun_eci = sunDirectionEci(tt);
-    out.moon_eci = moonDirectionFrom(out.eci.r_m, tt);
+    if (sky_.covers(t_s)) {
+      out.sun_eci = sky_.sunDirectionEci(t_s);
+      out.moon_eci = (sky_.moonPositionEci_m(t_s) - out.eci.r_m).normalized();
+    } else {
+      const JulianDate2 tt = clock_->tt(t_s);
+      out.sun_eci = sunDirectionEci(tt);
+      out.moon_eci = moonDirectionFrom(out.eci.r_m, tt);
+    }
     out.sun_orbital = out.q_orbital_from_eci * out.sun_eci;
     out.moon_orbital = out.q_orbital_from_eci * out.moon_eci;
   }

@@ -18,10 +18,12 @@
 #include "core/math/cubic_spline.hpp"
 #include "core/telemetry/attitude_spline.hpp"
 #include "core/telemetry/orbit_blend.hpp"
+#include "core/telemetry/replay_sky.hpp"
 #include "core/telemetry/telemetry.hpp"
 #include "core/telemetry/telemetry_clean.hpp"
 #include "core/telemetry/telemetry_smoothing.hpp"
 #include "core/time/time_scales.hpp"
+#include "core/util/progress.hpp"
 
 namespace vizir {
 
@@ -31,6 +33,15 @@ struct ReplayOptions {
   SmoothingOptions smoothing;
   /// Earth's pole for J2 in ECI (default: the CIP at the epoch when it is known, else ECI Z).
   std::optional<Eigen::Vector3d> pole_eci;
+  /// The Sun and Moon from a table over the span (replay_sky.hpp: a series call every 600 s /
+  /// 60 s instead of one a sample, what a dense output over days needs). It differs from the
+  /// series called at each t by the latter's own jitter (its time argument, days since J2000,
+  /// resolves 1.6e-7 s: 1e-14 rad RMS for the Sun, 1.2e-13 rad for the Moon, at most 6e-14 and
+  /// 9e-13 over a day at 1 Hz); the table is smooth. Default: the series at each t.
+  bool sky_table = false;
+  /// Reported as the build goes (stages "cleaning", "positions", "attitudes"); its cancel flag
+  /// makes build() throw Cancelled.
+  Progress progress;
 };
 
 struct ReplaySample {
@@ -59,6 +70,8 @@ struct ReplayBlockSummary {
 class TelemetryReplay {
  public:
   static TelemetryReplay build(const Telemetry& tm, const ReplayOptions& options = {});
+  /// The same, releasing tm's samples once they are cleaned (the memory of a long file).
+  static TelemetryReplay build(Telemetry&& tm, const ReplayOptions& options = {});
 
   ReplaySample at(double t_s) const;
   double t0_s() const { return t0_; }
@@ -69,6 +82,8 @@ class TelemetryReplay {
   const ReplayBlockSummary& attitudeSummary() const { return att_summary_; }
 
  private:
+  static TelemetryReplay build(const Telemetry& tm, std::vector<TelemetrySample>* release,
+                               const ReplayOptions& options);
   struct PositionRun {
     OrbitBlend blend;     ///< with velocities
     CubicSpline3 spline;  ///< positions only
@@ -80,6 +95,7 @@ class TelemetryReplay {
   };
   std::optional<JulianDate2> epoch_utc_;
   std::optional<MissionClock> clock_;  ///< of epoch_utc_, for the Sun and Moon
+  SkyTable sky_;                       ///< the Sun and Moon over [t0_, t1_] (with clock_)
   std::vector<PositionRun> pos_runs_;
   std::vector<AttitudeRun> att_runs_;
   bool has_pos_ = false, has_att_ = false;

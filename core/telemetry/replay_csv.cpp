@@ -15,8 +15,7 @@ const std::vector<std::string>& replayCsvColumns() {
   return c;
 }
 
-CsvRow replayCsvRow(const ReplaySample& s, const MissionClock* clock) {
-  CsvRow row;
+void appendReplayCsvRow(CsvRow& row, const ReplaySample& s, const MissionClock* clock) {
   row.add(s.t_s);
   if (clock) row.add(formatUtcIso8601(clock->utc(s.t_s)));
   else row.empty();
@@ -30,7 +29,6 @@ CsvRow replayCsvRow(const ReplaySample& s, const MissionClock* clock) {
   for (double x : {qo.w(), qo.x(), qo.y(), qo.z()}) s.has_orbital_frame ? row.add(x) : row.empty();
   for (const Eigen::Vector3d* v : {&s.sun_eci, &s.moon_eci, &s.sun_orbital, &s.moon_orbital})
     for (int k = 0; k < 3; ++k) s.has_sky ? row.add((*v)[k]) : row.empty();
-  return row;
 }
 
 }  // namespace vizir

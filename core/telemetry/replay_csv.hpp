@@ -17,6 +17,7 @@
 namespace vizir {
 
 const std::vector<std::string>& replayCsvColumns();
-CsvRow replayCsvRow(const ReplaySample& s, const MissionClock* clock);
+/// The sample's fields appended to `row` (one row object reused for a whole file).
+void appendReplayCsvRow(CsvRow& row, const ReplaySample& s, const MissionClock* clock);
 
 }  // namespace vizir

@@ -54,6 +54,9 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
   if (without_v && without_v < keep.size())
     events.push_back({0.0, 0, "position: " + std::to_string(without_v) +
                                   " sample(s) without velocity: velocities ignored, taken from the spline", true});
+  out.t_s.reserve(keep.size());  // exact sizes: no growth slack on days of samples
+  out.x.reserve(keep.size());
+  out.line.reserve(keep.size());
   for (size_t i : sortedIndices(tm, keep, "position", events)) {
     const TelemetrySample& s = tm.samples[i];
     if (!out.t_s.empty() && s.t_s - out.t_s.back() < 1e-9) {
@@ -91,6 +94,9 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
   if (renormalised)
     events.push_back({0.0, 0, "attitude: " + std::to_string(renormalised) +
                                   " quaternion(s) not of unit norm (by more than 1e-6), normalised", true});
+  out.t_s.reserve(keep.size());
+  out.q_body_from_eci.reserve(keep.size());
+  out.line.reserve(keep.size());
   for (size_t i : sortedIndices(tm, keep, "attitude", events)) {
     const TelemetrySample& s = tm.samples[i];
     Eigen::Quaterniond q = s.q_body_from_eci.normalized();

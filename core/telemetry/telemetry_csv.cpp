@@ -1,10 +1,13 @@
 #include "core/telemetry/telemetry_csv.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "core/io/csv_writer.hpp"
 #include "core/telemetry/telemetry_time.hpp"
@@ -14,23 +17,38 @@
 namespace vizir {
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r' && c != '"') {
-      cur += c;
-    }
+/// A line's fields, trimmed of spaces and tabs, with every '"' and '\r' dropped (quotes are
+/// not a CSV feature we need: no field holds a comma). Views into `line` (edited in place),
+/// written into `out` (reused from row to row: no allocation per row).
+void splitCsv(std::string& line, std::vector<std::string_view>& out) {
+  if (line.find_first_of("\"\r") != std::string::npos)
+    line.erase(std::remove_if(line.begin(), line.end(), [](char c) { return c == '"' || c == '\r'; }),
+               line.end());
+  out.clear();
+  const std::string_view all(line);
+  size_t b = 0;
+  for (;;) {
+    const size_t comma = all.find(',', b);
+    std::string_view f = all.substr(b, comma == std::string_view::npos ? std::string_view::npos : comma - b);
+    const auto fb = f.find_first_not_of(" \t");
+    f = fb == std::string_view::npos ? std::string_view() : f.substr(fb, f.find_last_not_of(" \t") - fb + 1);
+    out.push_back(f);
+    if (comma == std::string_view::npos) break;
+    b = comma + 1;
   }
-  out.push_back(cur);
-  for (std::string& s : out) {
-    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-    s = b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-  }
-  return out;
+}
+
+/// The number in `s` (whole field), as strtod reads it: from_chars (no locale, no copy), and
+/// strtod for what from_chars does not take (a leading '+', hexadecimal).
+std::optional<double> parseNumber(std::string_view s) {
+  double x = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (r.ec == std::errc() && r.ptr == s.data() + s.size()) return x;
+  const std::string text(s);
+  char* e = nullptr;
+  x = std::strtod(text.c_str(), &e);
+  if (*e != '\0' || e == text.c_str()) return std::nullopt;
+  return x;
 }
 
 const char* kR[3] = {"r_eci_x_m", "r_eci_y_m", "r_eci_z_m"};
@@ -48,11 +66,14 @@ Telemetry readTelemetryCsv(const std::string& path, const std::optional<JulianDa
   tm.epoch_utc = epoch_utc;
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": the file is empty");
-  const std::vector<std::string> header = splitCsv(line);
+  std::vector<std::string_view> f;
+  splitCsv(line, f);
+  const size_t columns = f.size();
   std::map<std::string, size_t> col;
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (col.count(header[i])) throw InputError(path + ":1: column " + header[i] + " appears twice");
-    col[header[i]] = i;
+  for (size_t i = 0; i < f.size(); ++i) {
+    const std::string name(f[i]);
+    if (col.count(name)) throw InputError(path + ":1: column " + name + " appears twice");
+    col[name] = i;
   }
   auto need = [&](const char* const* names, int n, const char* block) {
     int found = 0;
@@ -73,30 +94,35 @@ Telemetry readTelemetryCsv(const std::string& path, const std::optional<JulianDa
     throw InputError(path + ":1: neither the position block (r_eci_*_m) nor the attitude block (q_body_from_eci_*)");
   std::optional<JulianDate2> epoch_tai;
   if (tm.epoch_utc) epoch_tai = taiFromUtc(*tm.epoch_utc);
+  // Column indices looked up once (not per field of every row).
+  auto index = [&](const char* name) { return col.count(name) ? col.at(name) : columns; };
+  size_t iR[3], iV[3], iQ[4];
+  for (int k = 0; k < 3; ++k) iR[k] = index(kR[k]), iV[k] = index(kV[k]);
+  for (int k = 0; k < 4; ++k) iQ[k] = index(kQ[k]);
+  const size_t iT = index("t_s"), iUtc = index("time_utc"), iPanel = index("panel_angle_deg");
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> f = splitCsv(line);
-    if (f.size() != header.size())
+    splitCsv(line, f);
+    if (f.size() != columns)
       throw InputError(path + ":" + std::to_string(n) + ": " + std::to_string(f.size()) +
-                       " fields, the header has " + std::to_string(header.size()));
-    auto field = [&](const std::string& name) -> std::optional<double> {
-      const std::string& s = f[col.at(name)];
+                       " fields, the header has " + std::to_string(columns));
+    auto field = [&](size_t i, const char* name) -> std::optional<double> {
+      const std::string_view s = f[i];
       if (s.empty()) return std::nullopt;
-      char* e = nullptr;
-      const double x = std::strtod(s.c_str(), &e);
-      if (*e != '\0' || e == s.c_str())
-        throw InputError(path + ":" + std::to_string(n) + ": column " + name + ": '" + s +
+      const std::optional<double> x = parseNumber(s);
+      if (!x)
+        throw InputError(path + ":" + std::to_string(n) + ": column " + name + ": '" + std::string(s) +
                          "' is not a number");
       return x;
     };
     TelemetrySample s;
     s.line = n;
     if (rel) {
-      const auto t = field("t_s");
+      const auto t = field(iT, "t_s");
       if (!t) throw InputError(path + ":" + std::to_string(n) + ": column t_s is empty");
       s.t_s = *t;
     } else {
-      const std::string& text = f[col.at("time_utc")];
+      const std::string text(f[iUtc]);
       const auto tai = parseEpochAsTai(text, TimeSystem::Utc);
       if (!tai)
         throw InputError(path + ":" + std::to_string(n) + ": column time_utc: '" + text +
@@ -107,10 +133,10 @@ Telemetry readTelemetryCsv(const std::string& path, const std::optional<JulianDa
       }
       s.t_s = secondsBetween(*epoch_tai, *tai);
     }
-    auto block = [&](const char* const* names, int k, double* out) {
+    auto block = [&](const char* const* names, const size_t* idx, int k, double* out) {
       int present = 0;
       for (int i = 0; i < k; ++i) {
-        const auto x = field(names[i]);
+        const auto x = field(idx[i], names[i]);
         if (x) out[i] = *x, ++present;
       }
       if (present != 0 && present != k)
@@ -119,13 +145,13 @@ Telemetry readTelemetryCsv(const std::string& path, const std::optional<JulianDa
       return present == k;
     };
     double r[3], v[3], q[4];
-    if (has_r && block(kR, 3, r)) s.has_position = true, s.r_eci_m = Eigen::Vector3d(r[0], r[1], r[2]);
-    if (has_v && block(kV, 3, v)) s.has_velocity = true, s.v_eci_m_s = Eigen::Vector3d(v[0], v[1], v[2]);
+    if (has_r && block(kR, iR, 3, r)) s.has_position = true, s.r_eci_m = Eigen::Vector3d(r[0], r[1], r[2]);
+    if (has_v && block(kV, iV, 3, v)) s.has_velocity = true, s.v_eci_m_s = Eigen::Vector3d(v[0], v[1], v[2]);
     if (s.has_velocity && !s.has_position)
       throw InputError(path + ":" + std::to_string(n) + ": a velocity without a position");
-    if (has_q && block(kQ, 4, q)) s.has_attitude = true, s.q_body_from_eci = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    if (has_q && block(kQ, iQ, 4, q)) s.has_attitude = true, s.q_body_from_eci = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
     if (has_panel) {
-      const auto a = field("panel_angle_deg");
+      const auto a = field(iPanel, "panel_angle_deg");
       if (a) s.has_panel = true, s.panel_angle_deg = *a;
     }
     tm.samples.push_back(s);

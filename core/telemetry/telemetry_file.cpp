@@ -22,4 +22,13 @@ Telemetry readTelemetryFile(const std::string& path, const std::optional<JulianD
   return readTelemetryCsv(path, epoch_utc);
 }
 
+const std::vector<TelemetryFileFormat>& telemetryFileFormats() {
+  static const std::vector<TelemetryFileFormat> formats = {
+      {"Telemetry CSV", {"*.csv"}},
+      {"CCSDS OEM (KVN)", {"*.oem", "*.txt", "*.kvn"}},
+      {"CCSDS AEM (KVN)", {"*.aem", "*.txt", "*.kvn"}},
+  };
+  return formats;
+}
+
 }  // namespace vizir

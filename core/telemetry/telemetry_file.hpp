@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/telemetry/telemetry.hpp"
 
@@ -11,5 +12,14 @@ namespace vizir {
 
 /// Throws InputError naming the file (and line) on unreadable or malformed input.
 Telemetry readTelemetryFile(const std::string& path, const std::optional<JulianDate2>& epoch_utc);
+
+/// A kind of file readTelemetryFile reads, for file dialogs: a name and the usual file-name
+/// patterns (the dispatch itself goes by content, so a file named otherwise reads the same).
+struct TelemetryFileFormat {
+  std::string name;
+  std::vector<std::string> patterns;  ///< e.g. "*.oem"
+};
+/// Every kind above, in the order a dialog lists them: add a reader's kind here too.
+const std::vector<TelemetryFileFormat>& telemetryFileFormats();
 
 }  // namespace vizir

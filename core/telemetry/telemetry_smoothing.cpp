@@ -45,7 +45,8 @@ void blendSegments(const SlidingFit& fit, size_t n, Eval eval, Blend blend) {
 }  // namespace
 
 SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t e,
-                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events) {
+                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events,
+                                  const std::function<void(size_t)>& progress) {
   SmoothedPositions out;
   out.x.assign(series.x.begin() + static_cast<std::ptrdiff_t>(b),
                series.x.begin() + static_cast<std::ptrdiff_t>(e));
@@ -58,17 +59,24 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
   const double r = out.x[n / 2].r_m.norm();
   if (std::sqrt(kEarthMu_m3_s2 / (r * r * r)) * period > 0.2) return out;  // too sparse
   const int m = series.velocity ? 6 : 3;
-  Eigen::MatrixXd all(static_cast<Eigen::Index>(n), m);
-  for (size_t i = 0; i < n; ++i) {
-    all.row(static_cast<Eigen::Index>(i)).head<3>() = out.x[i].r_m.transpose();
-    if (m == 6) all.row(static_cast<Eigen::Index>(i)).tail<3>() = out.x[i].v_m_s.transpose();
-  }
-  Eigen::VectorXd sigma = noiseSigmaFromDifferences(all);
+  const StateEci* raw = series.x.data() + b;  // the run's raw samples (out.x is overwritten)
+  // Samples [sb, se) of the run as rows (r, or r and v): built per segment, not kept for all.
+  auto rows = [&](size_t sb, size_t se) {
+    Eigen::MatrixXd y(static_cast<Eigen::Index>(se - sb), m);
+    for (size_t i = sb; i < se; ++i) {
+      y.row(static_cast<Eigen::Index>(i - sb)).head<3>() = raw[i].r_m.transpose();
+      if (m == 6) y.row(static_cast<Eigen::Index>(i - sb)).tail<3>() = raw[i].v_m_s.transpose();
+    }
+    return y;
+  };
+  Eigen::VectorXd sigma = noiseSigmaFromDifferences(rows(0, n));
   for (int j = 0; j < m; ++j) sigma(j) = std::max(sigma(j), j < 3 ? 1e-3 : 1e-6);
   const SlidingFit fit = slidingLeastSquares(
-      t, [&](size_t sb, size_t se) { return Eigen::MatrixXd(all.middleRows(static_cast<Eigen::Index>(sb), static_cast<Eigen::Index>(se - sb))); },
+      t, [&](size_t sb, size_t se) {
+        if (progress) progress(b + sb);
+        return rows(sb, se);
+      },
       sigma, so);
-  std::vector<StateEci> raw = out.x;
   auto state = [&](const SlidingSegment& seg, size_t i) {
     if (!seg.smoothed) return raw[i];
     const Eigen::VectorXd p = seg.fit.value(t[i]), d = seg.fit.derivative(t[i]);
@@ -91,29 +99,38 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
   return out;
 }
 
+namespace {
+
+/// Sample b + i of the run [b, e) as it stands unsmoothed: its attitude, and the rate by
+/// central differences (one-sided at the run's ends).
+AttitudeKinematicState rawAttitude(const AttitudeSeries& series, size_t b, size_t e, size_t i) {
+  const size_t n = e - b;
+  const auto& q = series.q_body_from_eci;
+  AttitudeKinematicState a;
+  a.q_body_from_eci = q[b + i];
+  if (n >= 2) {
+    const size_t i0 = i == 0 ? 0 : i - 1, i1 = i + 1 == n ? n - 1 : i + 1;
+    a.w_body_eci_rad_s = rateBetween(q[b + i0], q[b + i1], series.t_s[b + i1] - series.t_s[b + i0]);
+  }
+  return a;
+}
+
+}  // namespace
+
 SmoothedAttitudes rawAttitudes(const AttitudeSeries& series, size_t b, size_t e) {
   SmoothedAttitudes out;
-  const size_t n = e - b;
-  const std::vector<double> t = slice(series.t_s, b, e);
-  const auto& q = series.q_body_from_eci;
-  out.x.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    out.x[i].q_body_from_eci = q[b + i];
-    if (n >= 2) {
-      const size_t i0 = i == 0 ? 0 : i - 1, i1 = i + 1 == n ? n - 1 : i + 1;
-      out.x[i].w_body_eci_rad_s = rateBetween(q[b + i0], q[b + i1], t[i1] - t[i0]);
-    }
-  }
+  out.x.resize(e - b);
+  for (size_t i = 0; i < e - b; ++i) out.x[i] = rawAttitude(series, b, e, i);
   return out;
 }
 
 SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t e,
-                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events) {
+                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events,
+                                  const std::function<void(size_t)>& progress) {
   SmoothedAttitudes out = rawAttitudes(series, b, e);  // what stands where nothing is smoothed
   const size_t n = e - b;
   const std::vector<double> t = slice(series.t_s, b, e);
-  std::vector<Eigen::Quaterniond> q(series.q_body_from_eci.begin() + static_cast<std::ptrdiff_t>(b),
-                                    series.q_body_from_eci.begin() + static_cast<std::ptrdiff_t>(e));
+  const Eigen::Quaterniond* q = series.q_body_from_eci.data() + b;  // the run's samples
   SlidingOptions so;
   so.span_s = o.attitude_span_s;
   if (n < static_cast<size_t>(so.minPoints())) return out;
@@ -140,6 +157,7 @@ SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t
   const SlidingFit fit = slidingLeastSquares(
       t,
       [&](size_t sb, size_t se) {
+        if (progress) progress(b + sb);
         const Eigen::Quaterniond r = q[(sb + se) / 2];
         Eigen::MatrixXd y(static_cast<Eigen::Index>(se - sb), 3);
         for (size_t i = sb; i < se; ++i)
@@ -147,9 +165,8 @@ SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t
         return y;
       },
       sigma, so);
-  const std::vector<AttitudeKinematicState> raw = out.x;
   auto state = [&](const SlidingSegment& seg, size_t i) {
-    if (!seg.smoothed) return raw[i];
+    if (!seg.smoothed) return rawAttitude(series, b, e, i);
     const Eigen::Vector3d s = seg.fit.value(t[i]), sd = seg.fit.derivative(t[i]);
     AttitudeKinematicState a;
     a.q_body_from_eci = mrp_body::quatFromMrp(s) * ref(seg);

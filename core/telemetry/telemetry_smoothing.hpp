@@ -11,6 +11,7 @@
 // with their time and their distance from the fit; their smoothed value is the fit's.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/telemetry/attitude_spline.hpp"
@@ -25,13 +26,15 @@ struct SmoothingOptions {
 
 /// Smoothed states at the run's samples [b, e) of `series` (velocity from the fit of v, or of
 /// the derivative of r's fit when the series has no velocity). `smoothed` tells if any segment
-/// was smoothed; outliers are appended to `events`.
+/// was smoothed; outliers are appended to `events`. `progress`, when given, is called with the
+/// index (in `series`) the fit has reached, before each segment.
 struct SmoothedPositions {
   std::vector<StateEci> x;
   bool smoothed = false;
 };
 SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t e,
-                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events);
+                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events,
+                                  const std::function<void(size_t)>& progress = {});
 
 struct SmoothedAttitudes {
   std::vector<AttitudeKinematicState> x;
@@ -41,6 +44,7 @@ struct SmoothedAttitudes {
 /// stands where nothing is smoothed.
 SmoothedAttitudes rawAttitudes(const AttitudeSeries& series, size_t b, size_t e);
 SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t e,
-                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events);
+                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events,
+                                  const std::function<void(size_t)>& progress = {});
 
 }  // namespace vizir

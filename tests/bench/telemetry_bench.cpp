@@ -1,19 +1,46 @@
-// One day of 1 Hz telemetry (86,400 samples, 5 m / 10 arcsec noise): build the replay
-// (cleaning, sliding least-squares smoothing, orbit-aware blend, MRP spline) and sample it at
-// every second. Issue 8's budget: <= 0.5 s for the whole.
+// Telemetry replay at ground-station scale (issues 8 and 13), all in one run so that the ratios
+// between the figures hold (the machine is shared: compare CPU times):
+//   BM_ReplayOneDayAt1Hz: the core alone, one day of 1 Hz telemetry (86,400 samples, 5 m /
+//     10 arcsec noise) in memory: build the replay (cleaning, sliding least-squares smoothing,
+//     orbit-aware blend, MRP spline) and sample it at every second. Issue 8's budget: 0.5 s.
+//   BM_ReplayCli/DAYS: `vizir-cli replay TM.csv --scenario demo.json --out r.csv` through the
+//     command's own code path (core/telemetry/replay_run.hpp) on a generated telemetry CSV of 1
+//     or 10 days at 1 Hz (with time_utc; the scenario's epoch puts the Sun and Moon columns in).
+//     Issue 13's goals: 1 day <= 0.5 s, 10 days <= 5 s, time linear in the data.
+//   BM_ReplayStage/STAGE: the CLI's stages on the one-day file, each alone: 0 reading the CSV,
+//     1 building the replay, 2 sampling it at every output time, 3 writing the rows (text only).
 #include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
 
 #include "core/earth/constants.hpp"
 #include "core/frames/orbital_frame.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/mission/mission_json.hpp"
 #include "core/orbit/kepler_ephemeris.hpp"
 #include "core/orbit/keplerian_elements.hpp"
 #include "core/telemetry/replay.hpp"
+#include "core/telemetry/replay_csv.hpp"
+#include "core/telemetry/replay_run.hpp"
 #include "core/telemetry/synthesizer.hpp"
+#include "core/telemetry/telemetry_csv.hpp"
+#include "core/telemetry/telemetry_file.hpp"
 
 namespace {
 
-vizir::Telemetry dayOfTelemetry() {
-  using namespace vizir;
+using namespace vizir;
+
+const Mission& demo() {
+  static const Mission m = loadMission(std::string(VIZIR_SOURCE_DIR) + "/resources/missions/demo.json");
+  return m;
+}
+
+JulianDate2 demoEpoch() { return *utcToJulianDate(*parseUtcIso8601(demo().epoch_utc)); }
+
+/// `days` of 1 Hz telemetry along an SSO-like orbit, the body on the orbital frame, noisy.
+Telemetry daysOfTelemetry(int days, std::optional<JulianDate2> epoch) {
   const KeplerEphemeris orbit(
       stateFromElements(KeplerianElements{6978137.0, 0.001, 97.8 * kDegToRad, 1.0, 0.5, 0.2}, kEarthMu_m3_s2),
       0.0, kEarthMu_m3_s2);
@@ -23,14 +50,32 @@ vizir::Telemetry dayOfTelemetry() {
                        Eigen::Quaterniond(R_orbital_from_frame(s.r_m, s.v_m_s))};
   };
   SynthOptions o;
-  o.t1_s = 86399.0;
-  return synthesizeTelemetry(truth, o, std::nullopt);
+  o.t1_s = 86400.0 * days - 1.0;
+  return synthesizeTelemetry(truth, o, epoch);
+}
+
+/// The telemetry CSV of `days` days, written once per run (t_s and time_utc columns).
+const std::string& daysFile(int days) {
+  static std::map<int, std::string> files;
+  auto it = files.find(days);
+  if (it != files.end()) return it->second;
+  const std::string path = "/tmp/vizir_bench_tm_" + std::to_string(days) + "d.csv";
+  std::ofstream(path, std::ios::binary) << telemetryCsvText(daysOfTelemetry(days, demoEpoch()));
+  return files[days] = path;
+}
+
+ReplayRunOptions cliOptions(const std::string& tm_path) {
+  ReplayRunOptions o;
+  o.telemetry_path = tm_path;
+  o.epoch_utc = demoEpoch();  // what --scenario gives
+  o.out_path = "/tmp/vizir_bench_replay.csv";
+  return o;
 }
 
 void BM_ReplayOneDayAt1Hz(benchmark::State& state) {
-  const vizir::Telemetry tm = dayOfTelemetry();
+  const Telemetry tm = daysOfTelemetry(1, std::nullopt);
   for (auto _ : state) {
-    const vizir::TelemetryReplay rp = vizir::TelemetryReplay::build(tm);
+    const TelemetryReplay rp = TelemetryReplay::build(tm);
     double sum = 0.0;
     for (double t = 0.0; t < 86399.0; t += 1.0) sum += rp.at(t).eci.r_m.x();
     benchmark::DoNotOptimize(sum);
@@ -38,5 +83,53 @@ void BM_ReplayOneDayAt1Hz(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 86400);
 }
 BENCHMARK(BM_ReplayOneDayAt1Hz)->Unit(benchmark::kMillisecond);
+
+void BM_ReplayCli(benchmark::State& state) {
+  const int days = static_cast<int>(state.range(0));
+  const ReplayRunOptions o = cliOptions(daysFile(days));
+  size_t rows = 0;
+  for (auto _ : state) rows = runReplay(o).rows;
+  std::remove(o.out_path.c_str());
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * rows));
+  state.counters["rows"] = static_cast<double>(rows);
+}
+BENCHMARK(BM_ReplayCli)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+void BM_ReplayStage(benchmark::State& state) {
+  const int stage = static_cast<int>(state.range(0));
+  const std::string& path = daysFile(1);
+  const ReplayRunOptions o = cliOptions(path);
+  Telemetry tm = readTelemetryFile(path, o.epoch_utc);
+  const TelemetryReplay rp = TelemetryReplay::build(tm, o.replay);
+  const std::vector<double> times = outputTimes(rp.t0_s(), rp.t1_s(), 1.0);
+  std::vector<ReplaySample> samples;
+  if (stage == 3)
+    for (double t : times) samples.push_back(rp.at(t));
+  const MissionClock clock(*rp.epochUtc());
+  for (auto _ : state) {
+    if (stage == 0) {
+      benchmark::DoNotOptimize(readTelemetryFile(path, o.epoch_utc).samples.size());
+    } else if (stage == 1) {
+      benchmark::DoNotOptimize(TelemetryReplay::build(tm, o.replay).t1_s());
+    } else if (stage == 2) {
+      double sum = 0.0;
+      for (double t : times) sum += rp.at(t).sun_eci.x();
+      benchmark::DoNotOptimize(sum);
+    } else {
+      CsvRow row;
+      size_t bytes = 0;
+      for (const ReplaySample& s : samples) {
+        row.clear();
+        appendReplayCsvRow(row, s, &clock);
+        bytes += row.text().size();
+      }
+      benchmark::DoNotOptimize(bytes);
+    }
+  }
+  static const char* names[] = {"read CSV", "build replay", "sample", "format rows"};
+  state.SetLabel(names[stage]);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * times.size()));
+}
+BENCHMARK(BM_ReplayStage)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,0 +1,49 @@
+#include "core/telemetry/replay_run.hpp"
+
+#include <algorithm>
+
+#include "core/io/atomic_file.hpp"
+#include "core/telemetry/attitude_frame.hpp"
+#include "core/telemetry/replay_csv.hpp"
+#include "core/telemetry/telemetry_file.hpp"
+#include "core/util/errors.hpp"
+
+namespace vizir {
+
+ReplayRunReport runReplay(const ReplayRunOptions& o) {
+  Telemetry tm = readTelemetryFile(o.telemetry_path, o.epoch_utc);
+  if (o.attitude_path) {
+    const Telemetry att = readTelemetryFile(*o.attitude_path, o.epoch_utc ? o.epoch_utc : tm.epoch_utc);
+    tm = mergeTelemetry(std::move(tm), att);
+  }
+  tm = attitudeToBody(std::move(tm), o.q_cam_from_body, o.mount_hint);
+  const TelemetryReplay replay = TelemetryReplay::build(std::move(tm), o.replay);
+  double period = 1.0;
+  for (const ReplayBlockSummary* s : {&replay.positionSummary(), &replay.attitudeSummary()})
+    if (s->samples && s->period_s > 0.0) period = std::min(period == 1.0 ? s->period_s : period, s->period_s);
+  const double step = o.step_s.value_or(period);
+  const double rows = (replay.t1_s() - replay.t0_s()) / step;
+  if (rows > 2e7)
+    throw InputError("replay: " + std::to_string(static_cast<long long>(rows)) +
+                     " output rows from t = " + std::to_string(replay.t0_s()) + " to " +
+                     std::to_string(replay.t1_s()) + " s; give a larger --step");
+  ReplayRunReport report;
+  AtomicOutputFile out(o.out_path);
+  writeCsvHeader(out.stream(), replayCsvColumns());
+  std::optional<MissionClock> clock;
+  if (replay.epochUtc()) clock.emplace(*replay.epochUtc());
+  CsvRow row;  // one buffer for every row
+  for (double t : outputTimes(replay.t0_s(), replay.t1_s(), step)) {
+    row.clear();
+    appendReplayCsvRow(row, replay.at(t), clock ? &*clock : nullptr);
+    writeCsvRow(out.stream(), row);
+    ++report.rows;
+  }
+  out.commit();
+  report.position = replay.positionSummary();
+  report.attitude = replay.attitudeSummary();
+  report.events = replay.events();
+  return report;
+}
+
+}  // namespace vizir

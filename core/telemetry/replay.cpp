@@ -106,6 +106,10 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
       PositionRun run;
       run.t0 = t.front();
       run.t1 = t.back();
+      // The Sun and Moon are given where a position is: a table over a run sampled at least as
+      // densely as its nodes (never more nodes than samples, whatever the span).
+      if (o.sky_table && rp.clock_ && run.t1 - run.t0 <= SkyTable::kMinNodeStep_s * double(e - b - 1))
+        run.sky = SkyTable(*rp.clock_, run.t0, run.t1);
       if (pos.velocity) {
         run.blend = OrbitBlend(t, sm.x, gravity);
       } else {
@@ -153,7 +157,6 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
     rp.t0_ = std::min(rp.t0_, att.t_s.front());
     rp.t1_ = std::max(rp.t1_, att.t_s.back());
   }
-  if (rp.clock_ && o.sky_table) rp.sky_ = SkyTable(*rp.clock_, rp.t0_, rp.t1_);
   std::stable_sort(rp.events_.begin(), rp.events_.end(),
                    [](const ReplayEvent& a, const ReplayEvent& b) {
                      if (a.whole_series != b.whole_series) return a.whole_series;  // summaries first
@@ -165,8 +168,9 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
 ReplaySample TelemetryReplay::at(double t_s) const {
   ReplaySample out;
   out.t_s = t_s;
+  const PositionRun* pos_run = nullptr;
   if (has_pos_) {
-    if (const PositionRun* r = findRun(pos_runs_, t_s)) {
+    if (const PositionRun* r = pos_run = findRun(pos_runs_, t_s)) {
       out.has_position = true;
       if (!r->blend.empty()) {
         out.eci = r->blend.at(t_s);
@@ -192,9 +196,9 @@ ReplaySample TelemetryReplay::at(double t_s) const {
   }
   if (clock_ && out.has_orbital_frame) {
     out.has_sky = true;
-    if (sky_.covers(t_s)) {
-      out.sun_eci = sky_.sunDirectionEci(t_s);
-      out.moon_eci = (sky_.moonPositionEci_m(t_s) - out.eci.r_m).normalized();
+    if (pos_run->sky.covers(t_s)) {
+      out.sun_eci = pos_run->sky.sunDirectionEci(t_s);
+      out.moon_eci = (pos_run->sky.moonPositionEci_m(t_s) - out.eci.r_m).normalized();
     } else {
       const JulianDate2 tt = clock_->tt(t_s);
       out.sun_eci = sunDirectionEci(tt);

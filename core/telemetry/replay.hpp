@@ -33,8 +33,9 @@ struct ReplayOptions {
   SmoothingOptions smoothing;
   /// Earth's pole for J2 in ECI (default: the CIP at the epoch when it is known, else ECI Z).
   std::optional<Eigen::Vector3d> pole_eci;
-  /// The Sun and Moon from a table over the span (replay_sky.hpp: a series call every 600 s /
-  /// 60 s instead of one a sample, what a dense output over days needs). It differs from the
+  /// The Sun and Moon from a table over each position run sampled every 60 s or denser
+  /// (replay_sky.hpp: a series call every 600 s / 60 s instead of one a sample, what a dense
+  /// output over days needs). It differs from the
   /// series called at each t by the latter's own jitter (its time argument, days since J2000,
   /// resolves 1.6e-7 s: 1e-14 rad RMS for the Sun, 1.2e-13 rad for the Moon, at most 6e-14 and
   /// 9e-13 over a day at 1 Hz); the table is smooth. Default: the series at each t.
@@ -87,6 +88,7 @@ class TelemetryReplay {
   struct PositionRun {
     OrbitBlend blend;     ///< with velocities
     CubicSpline3 spline;  ///< positions only
+    SkyTable sky;         ///< the Sun and Moon over the run (options.sky_table), or empty
     double t0 = 0.0, t1 = 0.0;
   };
   struct AttitudeRun {
@@ -95,7 +97,6 @@ class TelemetryReplay {
   };
   std::optional<JulianDate2> epoch_utc_;
   std::optional<MissionClock> clock_;  ///< of epoch_utc_, for the Sun and Moon
-  SkyTable sky_;                       ///< the Sun and Moon over [t0_, t1_] (with clock_)
   std::vector<PositionRun> pos_runs_;
   std::vector<AttitudeRun> att_runs_;
   bool has_pos_ = false, has_att_ = false;

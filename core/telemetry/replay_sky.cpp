@@ -7,7 +7,7 @@
 namespace vizir {
 namespace {
 
-constexpr double kSunStep_s = 600.0, kMoonStep_s = 60.0;
+constexpr double kSunStep_s = 600.0, kMoonStep_s = SkyTable::kMinNodeStep_s;
 
 /// The clamped C2 spline through `pos(tt)` at nodes every h from floor(t0 / h) h to
 /// ceil(t1 / h) h (at least five: the end slopes are those of the quartic through five nodes).

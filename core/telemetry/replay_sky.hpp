@@ -21,6 +21,8 @@ namespace vizir {
 
 class SkyTable {
  public:
+  static constexpr double kMinNodeStep_s = 60.0;  ///< the denser table's (the Moon's) node step
+
   SkyTable() = default;
   /// Nodes covering [t0_s, t1_s] (seconds from the clock's epoch).
   SkyTable(const MissionClock& clock, double t0_s, double t1_s);

@@ -25,6 +25,7 @@ std::vector<size_t> sortedIndices(const Telemetry& tm, const std::vector<size_t>
     if (tm.samples[idx[i]].t_s < tm.samples[idx[i - 1]].t_s) {
       if (disorder++ == 0) first_line = tm.samples[idx[i]].line, first_t = tm.samples[idx[i]].t_s;
     }
+  if (disorder == 0) return idx;  // in order already (a stable sort would leave it as it is)
   std::stable_sort(idx.begin(), idx.end(),
                    [&](size_t a, size_t b) { return tm.samples[a].t_s < tm.samples[b].t_s; });
   if (disorder)

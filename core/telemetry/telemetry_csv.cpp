@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -21,7 +22,7 @@ namespace {
 /// not a CSV feature we need: no field holds a comma). Views into `line` (edited in place),
 /// written into `out` (reused from row to row: no allocation per row).
 void splitCsv(std::string& line, std::vector<std::string_view>& out) {
-  if (line.find_first_of("\"\r") != std::string::npos)
+  if (line.find('"') != std::string::npos || line.find('\r') != std::string::npos)  // memchr, not a per-character find_first_of
     line.erase(std::remove_if(line.begin(), line.end(), [](char c) { return c == '"' || c == '\r'; }),
                line.end());
   out.clear();
@@ -61,6 +62,9 @@ const char* kQ[4] = {"q_body_from_eci_w", "q_body_from_eci_x", "q_body_from_eci_
 Telemetry readTelemetryCsv(const std::string& path, const std::optional<JulianDate2>& epoch_utc) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the file");
+  std::error_code size_error;  // the size only guides the reservation of the samples
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, size_error);
+  size_t data_bytes = 0;
   Telemetry tm;
   tm.source = path;
   tm.epoch_utc = epoch_utc;
@@ -155,6 +159,9 @@ Telemetry readTelemetryCsv(const std::string& path, const std::optional<JulianDa
       if (a) s.has_panel = true, s.panel_angle_deg = *a;
     }
     tm.samples.push_back(s);
+    data_bytes += line.size() + 1;
+    if (tm.samples.size() == 64 && !size_error)  // room for the rest, at the mean row length so far
+      tm.samples.reserve(static_cast<size_t>(1.1 * double(file_bytes) / (double(data_bytes) / 64.0)) + 64);
   }
   if (tm.samples.empty()) throw InputError(path + ": no data rows");
   return tm;

@@ -42,9 +42,24 @@ std::string formatUtcIso8601(const JulianDate2& jd_utc) {
   int ihmsf[4], iy, im, id;
   if (eraD2dtf("UTC", 6, jd_utc.jd1, jd_utc.jd2, &iy, &im, &id, ihmsf) < 0) return "invalid";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%06dZ", iy, im, id, ihmsf[0],
-                ihmsf[1], ihmsf[2], ihmsf[3]);
-  return buf;
+  if (iy < 0 || iy > 9999) {
+    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%06dZ", iy, im, id, ihmsf[0],
+                  ihmsf[1], ihmsf[2], ihmsf[3]);
+    return buf;
+  }
+  // The same text as that snprintf, digit by digit (a replay writes one per output row).
+  auto put = [](char* p, int value, int width) {
+    for (int k = width - 1; k >= 0; --k, value /= 10) p[k] = static_cast<char>('0' + value % 10);
+  };
+  std::string out = "0000-00-00T00:00:00.000000Z";
+  put(&out[0], iy, 4);
+  put(&out[5], im, 2);
+  put(&out[8], id, 2);
+  put(&out[11], ihmsf[0], 2);
+  put(&out[14], ihmsf[1], 2);
+  put(&out[17], ihmsf[2], 2);
+  put(&out[20], ihmsf[3], 6);
+  return out;
 }
 
 JulianDate2 addSeconds(const JulianDate2& jd, double seconds) {

@@ -76,6 +76,8 @@ class MainWindow : public QMainWindow {
   ImvView* imvView() const { return imv_; }
   MissionFormPanel* missionForms() const { return forms_; }
   QPlainTextEdit* messages() const { return messages_; }
+  /// Appends a time-stamped line to the Messages dock.
+  void log(const QString& line);
   /// The tool bar's action that draws routes of `kind` (nullopt: the select tool).
   QAction* drawAction(std::optional<int> kind) const;
 
@@ -121,7 +123,6 @@ class MainWindow : public QMainWindow {
   bool maybeSave();
   void updateTitle();
   void updateFileLabel();
-  void log(const QString& line);
   void restoreLayout();
   void saveLayout();
 

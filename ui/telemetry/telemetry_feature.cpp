@@ -3,10 +3,16 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolButton>
 
 #include "core/simulation/plan_reference.hpp"
+#include "core/telemetry/telemetry_file.hpp"
 #include "core/time/time_scales.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/main_window/main_window.hpp"
@@ -21,7 +27,9 @@ TelemetryFeature::TelemetryFeature(MainWindow* window, QMenu* fileMenu, QAction*
     : QObject(window), window_(window), session_(new TelemetrySession(this)) {
   openAct_ = new QAction(tr("Open &Telemetry…"), this);
   openAct_->setObjectName(QStringLiteral("openTelemetryAction"));
-  openAct_->setStatusTip(tr("Replay a telemetry file (CSV, CCSDS OEM or AEM) against the plan"));
+  QStringList kinds;
+  for (const TelemetryFileFormat& f : telemetryFileFormats()) kinds << QString::fromStdString(f.name);
+  openAct_->setStatusTip(tr("Replay a telemetry file (%1) against the plan").arg(kinds.join(QStringLiteral(", "))));
   connect(openAct_, &QAction::triggered, this, &TelemetryFeature::open);
   fileMenu->insertAction(before, openAct_);
 
@@ -40,22 +48,72 @@ TelemetryFeature::TelemetryFeature(MainWindow* window, QMenu* fileMenu, QAction*
   });
   connect(window->computation(), &ComputeController::resultChanged, session_,
           [this](const ComputeResultPtr& r) { session_->setResult(r); });
+  // Progress and cancel in the status bar while a file is read and replayed.
+  progress_ = new QProgressBar(window);
+  progress_->setObjectName(QStringLiteral("telemetryProgress"));
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->setTextVisible(true);
+  progress_->hide();
+  cancelButton_ = new QToolButton(window);
+  cancelButton_->setObjectName(QStringLiteral("cancelTelemetryButton"));
+  cancelButton_->setIcon(window->style()->standardIcon(QStyle::SP_BrowserStop));
+  cancelButton_->setToolTip(tr("Stop reading the telemetry"));
+  cancelButton_->hide();
+  window->statusBar()->addPermanentWidget(progress_);
+  window->statusBar()->addPermanentWidget(cancelButton_);
+  connect(cancelButton_, &QToolButton::clicked, session_, &TelemetrySession::cancel);
+  connect(session_, &TelemetrySession::busyChanged, this, [this](bool busy) {
+    if (busy) {
+      progress_->setValue(0);
+      progress_->setFormat(tr("telemetry %p%"));
+    }
+    progress_->setVisible(busy);
+    cancelButton_->setVisible(busy);
+  });
+  connect(session_, &TelemetrySession::progressed, this, [this](double f, const QString& stage) {
+    progress_->setValue(static_cast<int>(f * 1000.0));
+    progress_->setFormat(tr("telemetry: %1 %p%").arg(stage));
+  });
+
   connect(session_, &TelemetrySession::loaded, this, [this] {
     dock_->show();
     updateClock(window_->timeSource()->time_s());
   });
   connect(session_, &TelemetrySession::failed, this, [this](const QString& summary, const QStringList& lines) {
+    // The Messages dock gets the reader's own message (FILE:LINE: ..., as vizir-cli prints it).
+    window_->log(summary);
+    for (const QString& l : lines) window_->log(l);
     window_->prompts()->reportErrors(window_, summary, lines);
+  });
+  connect(session_, &TelemetrySession::cancelled, this, [this] {
+    window_->log(tr("Telemetry %1: cancelled").arg(QFileInfo(loading_).fileName()));
   });
 }
 
+QString TelemetryFeature::fileFilter() {
+  QStringList filters, all;
+  for (const TelemetryFileFormat& f : telemetryFileFormats()) {
+    QStringList patterns;
+    for (const std::string& p : f.patterns) {
+      patterns << QString::fromStdString(p);
+      if (!all.contains(patterns.last())) all << patterns.last();
+    }
+    filters << QStringLiteral("%1 (%2)").arg(QString::fromStdString(f.name), patterns.join(QLatin1Char(' ')));
+  }
+  filters.prepend(tr("Telemetry (%1)").arg(all.join(QLatin1Char(' '))));
+  filters << tr("All files (*)");
+  return filters.join(QStringLiteral(";;"));
+}
+
 void TelemetryFeature::open() {
-  const QString path = QFileDialog::getOpenFileName(window_, tr("Open Telemetry"), QString(),
-                                                    tr("Telemetry (*.csv *.oem *.aem *.txt *.kvn);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(window_, tr("Open Telemetry"), QString(), fileFilter());
   if (!path.isEmpty()) openFile(path);
 }
 
 void TelemetryFeature::openFile(const QString& path) {
+  loading_ = path;
+  window_->log(tr("Opening telemetry %1").arg(path));
   // Before the first computation the open mission's mount turns a camera attitude into the body's.
   session_->load(path, window_->computation()->result(), cameraFromBody(window_->document()->mission().camera));
 }

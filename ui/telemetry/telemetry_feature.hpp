@@ -1,5 +1,8 @@
-// Telemetry in the main window (issue 8): File > Open Telemetry… (CSV, OEM, AEM; errors through
-// the window's UserPrompts), the TelemetrySession that replays it off the GUI thread, the
+// Telemetry in the main window (issue 8, 13): File > Open Telemetry… (every format the core's
+// readTelemetryFile reads, the CLI's entry point: the dialog's filter comes from its
+// telemetryFileFormats(); errors through the window's UserPrompts and, word for word as the CLI
+// prints them, in the Messages dock), the TelemetrySession that replays it off the GUI thread
+// (progress bar and cancel button in the status bar while it works), the
 // "Telemetry" dock (telemetry_dock.hpp) following the window's TimeSource and computation, and
 // the status bar clock showing the telemetry's UTC while a file is loaded. MainWindow creates
 // one after its computation (the one hook).
@@ -10,6 +13,8 @@
 class QAction;
 class QDockWidget;
 class QMenu;
+class QProgressBar;
+class QToolButton;
 
 namespace vizir::ui {
 
@@ -28,6 +33,11 @@ class TelemetryFeature : public QObject {
   TelemetryDockWidget* dockWidget() const { return widget_; }
   QDockWidget* dock() const { return dock_; }
   QAction* openAction() const { return openAct_; }
+  QProgressBar* progressBar() const { return progress_; }
+  QToolButton* cancelButton() const { return cancelButton_; }
+  /// The file dialog's filter: every format of telemetryFileFormats(), all of them together
+  /// first, then "All files".
+  static QString fileFilter();
 
  public slots:
   void open();                           ///< the file dialog
@@ -41,6 +51,9 @@ class TelemetryFeature : public QObject {
   TelemetryDockWidget* widget_;
   QDockWidget* dock_;
   QAction* openAct_;
+  QProgressBar* progress_;
+  QToolButton* cancelButton_;
+  QString loading_;  ///< the file last asked for
 };
 
 }  // namespace vizir::ui

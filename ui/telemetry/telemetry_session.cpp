@@ -23,11 +23,22 @@ std::optional<Eigen::Quaterniond> mountOf(const ComputeResultPtr& result) {
   return cameraFromBody(result->mission.camera);
 }
 
+/// `progress` for the part [from, to] of the whole work.
+Progress part(const Progress& progress, double from, double to) {
+  Progress p;
+  p.cancel = progress.cancel;
+  p.report = [&progress, from, to](double f, const std::string& stage) { progress(from + (to - from) * f, stage); };
+  return p;
+}
+
 /// The replay of `tm` with its attitude as the body's through `mount` (an AEM's
 /// INSTRUMENT_1 is the camera: attitude_frame.hpp).
-std::shared_ptr<const TelemetryReplay> replayOf(const Telemetry& tm, const std::optional<Eigen::Quaterniond>& mount) {
-  const Telemetry body = attitudeToBody(tm, mount, "open its mission first");
-  return std::make_shared<const TelemetryReplay>(TelemetryReplay::build(body));
+std::shared_ptr<const TelemetryReplay> replayOf(const Telemetry& tm, const std::optional<Eigen::Quaterniond>& mount,
+                                                const Progress& progress) {
+  ReplayOptions o;
+  o.progress = progress;
+  return std::make_shared<const TelemetryReplay>(
+      TelemetryReplay::build(attitudeToBody(tm, mount, "open its mission first"), o));
 }
 
 bool hasCameraAttitude(const Telemetry& tm) {
@@ -48,13 +59,14 @@ Discrepancy discrepancyIn(const ReplaySample& s, const ComputeResult& result, co
 }  // namespace
 
 std::vector<Discrepancy> discrepanciesAgainst(const TelemetryReplay& replay, const ComputeResult& result,
-                                              size_t max_samples) {
+                                              size_t max_samples, const Progress& progress) {
   const Eigen::Quaterniond mount = cameraFromBody(result.mission.camera);
   const double span = replay.t1_s() - replay.t0_s();
   const size_t n = std::max<size_t>(2, max_samples);
   std::vector<Discrepancy> out;
   out.reserve(n);
   for (size_t i = 0; i < n; ++i) {
+    if (i % 256 == 0) progress(static_cast<double>(i) / static_cast<double>(n), "against the plan");
     const double t = replay.t0_s() + span * static_cast<double>(i) / static_cast<double>(n - 1);
     out.push_back(discrepancyIn(replay.at(t), result, mount));
   }
@@ -64,51 +76,111 @@ std::vector<Discrepancy> discrepanciesAgainst(const TelemetryReplay& replay, con
 TelemetrySession::TelemetrySession(QObject* parent)
     : QObject(parent), discrepancies_(std::make_shared<std::vector<Discrepancy>>()) {}
 
-TelemetrySession::~TelemetrySession() { waitForWorker(); }
+TelemetrySession::~TelemetrySession() {
+  cancel();
+  waitForWorker();
+}
 
 void TelemetrySession::waitForWorker() {
   if (worker_) worker_->wait();
 }
 
-void TelemetrySession::run(std::function<void()> work) {
-  waitForWorker();  // one at a time; a load is seconds at most
-  busy_ = true;
-  worker_ = QThread::create(std::move(work));
+void TelemetrySession::cancel() {
+  if (cancel_) cancel_->store(true);
+}
+
+void TelemetrySession::setBusy(bool busy) {
+  if (busy == busy_) return;
+  busy_ = busy;
+  emit busyChanged(busy);
+}
+
+void TelemetrySession::run(std::function<void(const Progress& progress)> work, std::function<void()> done) {
+  waitForWorker();  // one at a time
+  setBusy(true);
+  auto flag = std::make_shared<std::atomic<bool>>(false);
+  cancel_ = flag;
+  const int job = ++job_;
+  worker_ = QThread::create([this, flag, job, work = std::move(work), done = std::move(done)] {
+    Progress progress;
+    progress.cancel = flag.get();
+    int shown = -1;  // in 1/1000, so that the GUI thread gets a thousand events at most
+    progress.report = [this, &shown](double f, const std::string& stage) {
+      const double clamped = std::clamp(f, 0.0, 1.0);
+      const int now = static_cast<int>(clamped * 1000.0);
+      if (now == shown) return;
+      shown = now;
+      const QString text = QString::fromStdString(stage);
+      QMetaObject::invokeMethod(this, [this, clamped, text] { emit progressed(clamped, text); },
+                                Qt::QueuedConnection);
+    };
+    bool cancelled = false;
+    try {
+      work(progress);
+    } catch (const Cancelled&) {
+      cancelled = true;
+    }
+    // On the GUI thread; a cancel() that came after the work's last check still cancels.
+    QMetaObject::invokeMethod(this, [this, flag, job, cancelled, done] {
+      if (job == job_) setBusy(false);  // not when a newer work has started meanwhile
+      if (cancelled || flag->load()) {
+        emit this->cancelled();
+        return;
+      }
+      done();
+    }, Qt::QueuedConnection);
+  });
   connect(worker_, &QThread::finished, worker_, &QObject::deleteLater);
   worker_->start();
 }
+
+namespace {
+
+/// What a worker hands to the GUI thread.
+struct Outcome {
+  std::shared_ptr<const TelemetryReplay> replay;
+  std::shared_ptr<const Telemetry> raw;  ///< the file as read, when its attitude is the camera's
+  std::shared_ptr<const std::vector<Discrepancy>> discrepancies;
+  QString error;
+};
+
+}  // namespace
 
 void TelemetrySession::load(const QString& path, ComputeResultPtr result,
                             std::optional<Eigen::Quaterniond> mount_without_result) {
   result_ = result;
   const std::optional<Eigen::Quaterniond> mount = result ? mountOf(result) : mount_without_result;
-  run([this, path, result, mount] {
-    std::shared_ptr<const TelemetryReplay> replay;
-    std::shared_ptr<const Telemetry> raw;
-    auto disc = std::make_shared<std::vector<Discrepancy>>();
-    QString error;
-    try {
-      auto tm = std::make_shared<const Telemetry>(readTelemetryFile(path.toStdString(), epochOf(result)));
-      replay = replayOf(*tm, mount);
-      if (hasCameraAttitude(*tm)) raw = tm;  // to convert again with a new mount
-      if (result) *disc = discrepanciesAgainst(*replay, *result);
-    } catch (const std::exception& e) {  // InputError, NoSolutionError, bad_alloc
-      error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(this, [this, path, replay, raw, mount, disc, error] {
-      busy_ = false;
-      if (!replay) {
-        emit failed(tr("Cannot open the telemetry “%1”.").arg(QFileInfo(path).fileName()), {error});
-        return;
-      }
-      path_ = path;
-      camera_telemetry_ = raw;
-      replay_mount_ = mount;
-      replay_ = replay;
-      discrepancies_ = disc;
-      emit loaded();
-    }, Qt::QueuedConnection);
-  });
+  auto out = std::make_shared<Outcome>();
+  run(
+      [path, result, mount, out](const Progress& progress) {
+        try {
+          progress(0.0, "reading");
+          auto tm = std::make_shared<const Telemetry>(readTelemetryFile(path.toStdString(), epochOf(result)));
+          auto replay = replayOf(*tm, mount, part(progress, 0.2, result ? 0.9 : 1.0));
+          if (hasCameraAttitude(*tm)) out->raw = tm;  // to convert again with a new mount
+          out->discrepancies = std::make_shared<const std::vector<Discrepancy>>(
+              result ? discrepanciesAgainst(*replay, *result, 4000, part(progress, 0.9, 1.0))
+                     : std::vector<Discrepancy>());
+          progress(1.0, "done");
+          out->replay = replay;
+        } catch (const Cancelled&) {
+          throw;
+        } catch (const std::exception& e) {  // InputError, NoSolutionError, bad_alloc
+          out->error = QString::fromStdString(e.what());
+        }
+      },
+      [this, path, mount, out] {
+        if (!out->replay) {
+          emit failed(tr("Cannot open the telemetry “%1”.").arg(QFileInfo(path).fileName()), {out->error});
+          return;
+        }
+        path_ = path;
+        camera_telemetry_ = out->raw;
+        replay_mount_ = mount;
+        replay_ = out->replay;
+        discrepancies_ = out->discrepancies;
+        emit loaded();
+      });
 }
 
 void TelemetrySession::setResult(ComputeResultPtr result) {
@@ -120,30 +192,31 @@ void TelemetrySession::setResult(ComputeResultPtr result) {
   // A camera attitude (AEM INSTRUMENT_1) was turned into the body through the old mission's
   // mount: with another mount the body attitude is another one, so the replay is rebuilt.
   const bool rebuild = raw && !(replay_mount_ && mount && replay_mount_->coeffs() == mount->coeffs());
-  run([this, replay, raw, rebuild, result, mount] {
-    std::shared_ptr<const TelemetryReplay> now = replay;
-    std::shared_ptr<const std::vector<Discrepancy>> disc;
-    QString error;
-    try {
-      if (rebuild) now = replayOf(*raw, mount);
-      disc = std::make_shared<const std::vector<Discrepancy>>(discrepanciesAgainst(*now, *result));
-    } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(this, [this, replay, now, mount, disc, error] {
-      busy_ = false;
-      if (replay != replay_) return;  // another file came meanwhile
-      if (!disc) {
-        emit failed(tr("Cannot replay the telemetry “%1” against this mission.").arg(QFileInfo(path_).fileName()),
-                    {error});
-        return;
-      }
-      replay_ = now;
-      replay_mount_ = mount;
-      discrepancies_ = disc;
-      emit loaded();
-    }, Qt::QueuedConnection);
-  });
+  auto out = std::make_shared<Outcome>();
+  run(
+      [replay, raw, rebuild, result, mount, out](const Progress& progress) {
+        try {
+          out->replay = rebuild ? replayOf(*raw, mount, part(progress, 0.0, 0.8)) : replay;
+          out->discrepancies = std::make_shared<const std::vector<Discrepancy>>(
+              discrepanciesAgainst(*out->replay, *result, 4000, part(progress, rebuild ? 0.8 : 0.0, 1.0)));
+        } catch (const Cancelled&) {
+          throw;
+        } catch (const std::exception& e) {
+          out->error = QString::fromStdString(e.what());
+        }
+      },
+      [this, replay, mount, out] {
+        if (replay != replay_) return;  // another file came meanwhile
+        if (!out->discrepancies) {
+          emit failed(tr("Cannot replay the telemetry “%1” against this mission.").arg(QFileInfo(path_).fileName()),
+                      {out->error});
+          return;
+        }
+        replay_ = out->replay;
+        replay_mount_ = mount;
+        discrepancies_ = out->discrepancies;
+        emit loaded();
+      });
 }
 
 TelemetryViewState TelemetrySession::stateAt(double t_s) const {

@@ -1,15 +1,19 @@
-// A loaded telemetry file in the GUI: load() reads it (CSV, OEM, AEM; the mission's epoch for
-// relative times, its camera mount for an AEM's INSTRUMENT_1 = camera attitude) and builds the TelemetryReplay on a worker thread, then computes the
-// discrepancies against the current computation's guidance (every route with a plan) there too,
-// and publishes everything at once on the GUI thread (loaded() or failed()). setResult()
-// recomputes the discrepancies for a new computation (and the replay, when a camera attitude
-// meets another mount). Immutable results behind shared pointers.
+// A loaded telemetry file in the GUI: load() reads it (any format of core/telemetry/
+// telemetry_file.hpp, as the CLI; the mission's epoch for relative times, its camera mount for
+// an AEM's INSTRUMENT_1 = camera attitude) and builds the TelemetryReplay on a worker thread,
+// then computes the discrepancies against the current computation's guidance (every route with
+// a plan) there too, and publishes everything at once on the GUI thread (loaded() or failed()).
+// The work reports progressed() (reading, then the replay's stages, then the discrepancies) and
+// stops at cancel() (cancelled(): the previous telemetry stays). setResult() recomputes the
+// discrepancies for a new computation (and the replay, when a camera attitude meets another
+// mount). Immutable results behind shared pointers.
 #pragma once
 
 #include <QObject>
 #include <QPointer>
 #include <QStringList>
 #include <QThread>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -34,6 +38,9 @@ class TelemetrySession : public QObject {
   /// A new computation: the discrepancies are recomputed (off the GUI thread).
   void setResult(ComputeResultPtr result);
 
+  /// Stops the work in progress (load or setResult): cancelled() follows, nothing changes.
+  void cancel();
+
   bool isLoaded() const { return replay_ != nullptr; }
   bool isBusy() const { return busy_; }
   QString path() const { return path_; }
@@ -44,10 +51,18 @@ class TelemetrySession : public QObject {
  signals:
   void loaded();  ///< a replay (or new discrepancies) is in place
   void failed(const QString& summary, const QStringList& lines);
+  void cancelled();
+  void busyChanged(bool busy);
+  /// The work's progress, fraction in [0, 1] rising, and what it is doing.
+  void progressed(double fraction, const QString& stage);
 
  private:
-  void run(std::function<void()> work);
+  /// Runs `work` on a worker thread with a fresh cancel flag (after the previous work, waited
+  /// for); `progress` forwards to progressed() and throws Cancelled once cancel() is called.
+  /// Then, on this thread, `done` unless cancelled (then cancelled()).
+  void run(std::function<void(const Progress& progress)> work, std::function<void()> done);
   void waitForWorker();
+  void setBusy(bool busy);
 
   QString path_;
   ComputeResultPtr result_;
@@ -58,12 +73,14 @@ class TelemetrySession : public QObject {
   std::optional<Eigen::Quaterniond> replay_mount_;
   std::shared_ptr<const std::vector<Discrepancy>> discrepancies_;
   QPointer<QThread> worker_;
+  std::shared_ptr<std::atomic<bool>> cancel_;  ///< the running work's flag
+  int job_ = 0;                                ///< the latest work's number
   bool busy_ = false;
 };
 
 /// The discrepancies of `replay` against every route of `result` with guidance (at most
 /// max_samples over the replay's span).
 std::vector<Discrepancy> discrepanciesAgainst(const TelemetryReplay& replay, const ComputeResult& result,
-                                              size_t max_samples = 4000);
+                                              size_t max_samples = 4000, const Progress& progress = {});
 
 }  // namespace vizir::ui

@@ -4,6 +4,7 @@
 // progress bar with a cancel button while it loads, with progress rising to 1; cancelling keeps
 // the telemetry that was there; a refused CCSDS file puts the reader's own FILE:LINE message
 // (what vizir-cli prints) in the Messages dock. No timing assertions.
+#include <QFileInfo>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QRegularExpression>
@@ -13,6 +14,7 @@
 #include <QtTest>
 
 #include "core/earth/constants.hpp"
+#include "core/io/csv_writer.hpp"
 #include "core/frames/orbital_frame.hpp"
 #include "core/orbit/kepler_ephemeris.hpp"
 #include "core/orbit/keplerian_elements.hpp"

@@ -104,12 +104,14 @@ void TelemetrySession::run(std::function<void(const Progress& progress)> work, s
   worker_ = QThread::create([this, flag, job, work = std::move(work), done = std::move(done)] {
     Progress progress;
     progress.cancel = flag.get();
-    int shown = -1;  // in 1/1000, so that the GUI thread gets a thousand events at most
-    progress.report = [this, &shown](double f, const std::string& stage) {
+    int shown = -1;  // in 1/1000: the GUI thread gets an event per step and stage, not per call
+    std::string shown_stage;
+    progress.report = [this, &shown, &shown_stage](double f, const std::string& stage) {
       const double clamped = std::clamp(f, 0.0, 1.0);
       const int now = static_cast<int>(clamped * 1000.0);
-      if (now == shown) return;
+      if (now == shown && stage == shown_stage) return;
       shown = now;
+      shown_stage = stage;
       const QString text = QString::fromStdString(stage);
       QMetaObject::invokeMethod(this, [this, clamped, text] { emit progressed(clamped, text); },
                                 Qt::QueuedConnection);

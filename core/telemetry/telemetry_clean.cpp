@@ -25,6 +25,7 @@ std::vector<size_t> sortedIndices(const Telemetry& tm, const std::vector<size_t>
     if (tm.samples[idx[i]].t_s < tm.samples[idx[i - 1]].t_s) {
       if (disorder++ == 0) first_line = tm.samples[idx[i]].line, first_t = tm.samples[idx[i]].t_s;
     }
+  if (disorder == 0) return idx;  // in order already (a stable sort would leave it as it is)
   std::stable_sort(idx.begin(), idx.end(),
                    [&](size_t a, size_t b) { return tm.samples[a].t_s < tm.samples[b].t_s; });
   if (disorder)
@@ -54,6 +55,9 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
   if (without_v && without_v < keep.size())
     events.push_back({0.0, 0, "position: " + std::to_string(without_v) +
                                   " sample(s) without velocity: velocities ignored, taken from the spline", true});
+  out.t_s.reserve(keep.size());  // exact sizes: no growth slack on days of samples
+  out.x.reserve(keep.size());
+  out.line.reserve(keep.size());
   for (size_t i : sortedIndices(tm, keep, "position", events)) {
     const TelemetrySample& s = tm.samples[i];
     if (!out.t_s.empty() && s.t_s - out.t_s.back() < 1e-9) {
@@ -93,6 +97,9 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
                                   " quaternion(s) not of unit norm (by more than 1e-6), normalised", true});
   Eigen::Quaterniond previous_raw = Eigen::Quaterniond::Identity();
   bool have_raw = false;
+  out.t_s.reserve(keep.size());
+  out.q_body_from_eci.reserve(keep.size());
+  out.line.reserve(keep.size());
   for (size_t i : sortedIndices(tm, keep, "attitude", events)) {
     const TelemetrySample& s = tm.samples[i];
     Eigen::Quaterniond q = s.q_body_from_eci.normalized();

@@ -2,14 +2,30 @@
 # WILL_FAIL only knows "non-zero") and regexes on stderr and stdout.
 #   cmake -DCMD=<exe> "-DARGS=a;b" -DEXPECT_RC=2 [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
 #         -P expect_exit.cmake
+# Every argument naming a file "never*" (by convention, an output a failing command must not
+# write) is removed before the run and must not exist after it, nor a temporary beside it.
 # tests/app/CMakeLists.txt include()s every tests/app/*.cmake to define tests; included (not
 # run with -P) this file defines nothing.
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   return()
 endif()
 
+set(never "")
+foreach(a IN LISTS ARGS)
+  get_filename_component(name "${a}" NAME)
+  if(name MATCHES "^never")
+    list(APPEND never "${a}")
+    file(REMOVE "${a}")
+  endif()
+endforeach()
 execute_process(COMMAND ${CMD} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(report "command: ${CMD} ${ARGS}\nexit status: ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+foreach(f IN LISTS never)
+  file(GLOB left "${f}" "${f}.tmp*" "${f}.*.tmp*")
+  if(left)
+    message(FATAL_ERROR "written although the command failed: ${left}\n${report}")
+  endif()
+endforeach()
 if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "expected exit status ${EXPECT_RC}\n${report}")
 endif()

@@ -40,10 +40,7 @@ vizir_cli_expect(cli_simulate_bad_shard 2 "option --shard: '3/2' is not i/n" sim
                  --monte-carlo 4 --shard 3/2 --out ${VIZIR_SIM_WORK}/never.csv)
 vizir_cli_expect(cli_mc_merge_foreign_file 2 "demo.json: line 1: not a Monte Carlo runs file" mc-merge
                  ${VIZIR_DEMO} --out ${VIZIR_SIM_WORK}/never.csv)
-add_test(NAME cli_simulate_nothing_written
-         COMMAND ${CMAKE_COMMAND} -E cat ${VIZIR_SIM_WORK}/never.csv)
-set_tests_properties(cli_simulate_nothing_written PROPERTIES LABELS cli WILL_FAIL TRUE
-                     DEPENDS "cli_simulate_unstable_gains;cli_simulate_weak_actuator;cli_simulate_output_step")
+# Each of these checks that its never*.csv was not written (expect_exit.cmake).
 
 add_test(NAME cli_mc_merge_equals_whole_study
          COMMAND ${CMAKE_COMMAND} -DCLI=${VIZIR_CLI} -DSCENARIO=${VIZIR_DEMO} -DWORK=${VIZIR_SIM_WORK}/mc

@@ -1,0 +1,14 @@
+# Independent read-back of the CLI's outputs (readback/readback.py, Python's standard library
+# only): interfaces.md's column names and keys, KVN structure, and values recomputed by another
+# route (boresight ground points, rates from quaternions, the fit's polynomials evaluated, the
+# CCSDS files against the CSV). python3 comes with scripts/setup.sh.
+find_program(VIZIR_PYTHON3 python3 REQUIRED)
+foreach(mode guidance represent imv-map summary oem aem replay)
+  add_test(NAME cli.readback.${mode}
+           COMMAND ${CMAKE_COMMAND} -DCLI=${VIZIR_CLI} -DPY=${VIZIR_PYTHON3} -DMODE=${mode}
+                   -DDEMO=${PROJECT_SOURCE_DIR}/resources/missions/demo.json
+                   -DFIG5=${VIZIR_TEST_DATA}/valid/seed002_fig5.json
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readback_${mode}
+                   -P ${CMAKE_CURRENT_LIST_DIR}/readback/run.cmake)
+  set_tests_properties(cli.readback.${mode} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()

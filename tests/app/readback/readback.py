@@ -1,0 +1,370 @@
+#!/usr/bin/env python3
+"""Independent read-back of vizir-cli's outputs (issue 12 item 6): Python's standard library
+only, none of the project's readers. Each check reads the file as a user's tool would, checks
+the names of spec/interfaces.md and recomputes values by a route of its own:
+
+  guidance CSV SCENARIO   columns; unit quaternions; v = d r/dt and w_cam_eci from the
+                          quaternions by central differences; the target is where the
+                          boresight (+Z of q_cam_from_ecef) meets the WGS-84 ellipsoid
+  represent FIT CSV       the MRP polynomials of fit.json, evaluated here, against the
+                          guidance's q_cam_from_eci (its error stays under the reported one)
+  imv-map ALIGN OPTIMAL   columns, the grid, the alignment law's zero longitudinal residual,
+                          the optimal law no worse than alignment at every valid point
+  summary SIM JSON        interfaces.md's keys, and maxima equal to the CSV's own columns
+  oem OEM CSV / aem AEM CSV  KVN structure (ODM/ADM keywords, blocks, epochs in order inside
+                          START/STOP_TIME), and the states/attitudes equal the CSV's rows
+  replay CSV              columns, time_utc against t_s, unit quaternions, v = d r/dt
+
+Exit 0 and "ok: ..." or exit 1 with the reason."""
+import csv
+import datetime
+import json
+import math
+import sys
+
+GUIDANCE_COLUMNS = (
+    "t_s route r_ecef_x_m r_ecef_y_m r_ecef_z_m v_ecef_x_m_s v_ecef_y_m_s v_ecef_z_m_s "
+    "q_cam_from_ecef_w q_cam_from_ecef_x q_cam_from_ecef_y q_cam_from_ecef_z "
+    "q_cam_from_eci_w q_cam_from_eci_x q_cam_from_eci_y q_cam_from_eci_z "
+    "w_cam_eci_x_rad_s w_cam_eci_y_rad_s w_cam_eci_z_rad_s "
+    "eps_cam_eci_x_rad_s2 eps_cam_eci_y_rad_s2 eps_cam_eci_z_rad_s2 "
+    "target_lat_deg target_lon_deg target_h_m").split()
+SIM_EXTRA = ["torque_x_N_m", "dist_x_N_m", "pointing_error_m", "imv_long_error_mm_s", "imv_trans_error_mm_s"]
+SUMMARY_KEYS = ["max_pointing_error_m", "max_imv_long_error_mm_s", "max_imv_trans_error_mm_s",
+                "max_attitude_error_arcsec", "bound_attitude_error_arcsec", "max_rate_error_deg_s",
+                "bound_rate_error_deg_s", "saturated_fraction", "max_curvature_1_m", "curvature_limit_1_m"]
+REPLAY_COLUMNS = ("t_s time_utc r_eci_x_m r_eci_y_m r_eci_z_m v_eci_x_m_s v_eci_y_m_s v_eci_z_m_s "
+                  "q_body_from_eci_w q_body_from_eci_x q_body_from_eci_y q_body_from_eci_z "
+                  "w_body_eci_x_rad_s w_body_eci_y_rad_s w_body_eci_z_rad_s gap").split()
+WGS84_A, WGS84_F = 6378137.0, 1.0 / 298.257223563
+
+
+class Fail(Exception):
+    pass
+
+
+def need(cond, what):
+    if not cond:
+        raise Fail(what)
+
+
+def read_csv(path, required):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    need(len(rows) > 1, f"{path}: no data rows")
+    header = rows[0]
+    missing = [c for c in required if c not in header]
+    need(not missing, f"{path}: missing columns {missing}")
+    need(header[:len(required)] == required or required is SIM_EXTRA or required is REPLAY_COLUMNS,
+         f"{path}: the contract's columns are not first and in order: {header[:len(required)]}")
+    out = []
+    for n, r in enumerate(rows[1:], start=2):
+        need(len(r) == len(header), f"{path}:{n}: {len(r)} fields for {len(header)} columns")
+        out.append(dict(zip(header, r)))
+    return header, out
+
+
+def num(row, key):
+    return float(row[key])
+
+
+def vec(row, prefix, suffix, names="xyz"):
+    return [float(row[f"{prefix}_{c}{suffix}"]) for c in names]
+
+
+def quat(row, prefix):
+    return [float(row[f"{prefix}_{c}"]) for c in "wxyz"]
+
+
+def qmul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return [aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw]
+
+
+def qconj(q):
+    return [q[0], -q[1], -q[2], -q[3]]
+
+
+def rotate(q, v):  # q v q*
+    return qmul(qmul(q, [0.0] + list(v)), qconj(q))[1:]
+
+
+def norm(v):
+    return math.sqrt(sum(x * x for x in v))
+
+
+def angle_between(a, b):
+    """Rotation angle between two attitudes (atan2: acos loses 1e-8 rad near 1)."""
+    d = qmul(qconj(a), b)
+    return 2.0 * math.atan2(norm(d[1:]), abs(d[0]))
+
+
+def geodetic(p):
+    """Latitude, longitude (deg) and height of an ECEF point on WGS-84 (Bowring's iteration)."""
+    a, f = WGS84_A, WGS84_F
+    e2 = f * (2 - f)
+    x, y, z = p
+    lon = math.atan2(y, x)
+    s = math.hypot(x, y)
+    lat = math.atan2(z, s * (1 - e2))
+    for _ in range(10):
+        n = a / math.sqrt(1 - e2 * math.sin(lat) ** 2)
+        h = s / math.cos(lat) - n
+        lat = math.atan2(z, s * (1 - e2 * n / (n + h)))
+    n = a / math.sqrt(1 - e2 * math.sin(lat) ** 2)
+    return math.degrees(lat), math.degrees(lon), s / math.cos(lat) - n
+
+
+def ray_ellipsoid(r, d, h):
+    """First intersection of r + s d (s > 0) with the ellipsoid of semi-axes a + h, b + h."""
+    a = WGS84_A + h
+    b = WGS84_A * (1 - WGS84_F) + h
+    A = (d[0] ** 2 + d[1] ** 2) / a ** 2 + d[2] ** 2 / b ** 2
+    B = 2 * ((r[0] * d[0] + r[1] * d[1]) / a ** 2 + r[2] * d[2] / b ** 2)
+    C = (r[0] ** 2 + r[1] ** 2) / a ** 2 + r[2] ** 2 / b ** 2 - 1
+    disc = B * B - 4 * A * C
+    if disc < 0:
+        return None
+    s = (-B - math.sqrt(disc)) / (2 * A)
+    return [r[i] + s * d[i] for i in range(3)]
+
+
+def check_guidance(path, scenario):
+    header, rows = read_csv(path, GUIDANCE_COLUMNS)
+    with open(scenario) as f:
+        need(json.load(f).get("ellipsoid", "wgs84") == "wgs84", "this check knows WGS-84 only")
+    worst = {"q": 0.0, "v": 0.0, "w": 0.0, "target": 0.0}
+    targets = 0
+    for i, row in enumerate(rows):
+        for p in ("q_cam_from_ecef", "q_cam_from_eci"):
+            worst["q"] = max(worst["q"], abs(norm(quat(row, p)) - 1.0))
+        # The boresight meets the ground at the target (route rows, where a target is given).
+        if row["route"] != "-1" and row["target_lat_deg"] != "":
+            h = num(row, "target_h_m")
+            d = rotate(qconj(quat(row, "q_cam_from_ecef")), [0.0, 0.0, 1.0])
+            g = ray_ellipsoid(vec(row, "r_ecef", "_m"), d, h)
+            need(g is not None, f"{path}: t = {row['t_s']}: the boresight misses the Earth")
+            lat, lon, _ = geodetic(g)
+            dlon = (lon - num(row, "target_lon_deg") + 180.0) % 360.0 - 180.0
+            worst["target"] = max(worst["target"], abs(lat - num(row, "target_lat_deg")),
+                                  abs(dlon) * math.cos(math.radians(lat)))
+            targets += 1
+        if 0 < i < len(rows) - 1:
+            a, b = rows[i - 1], rows[i + 1]
+            if a["route"] != row["route"] or b["route"] != row["route"]:
+                continue  # differences across a join mix two stretches
+            dt = num(b, "t_s") - num(a, "t_s")
+            dr = [(x - y) / dt for x, y in zip(vec(b, "r_ecef", "_m"), vec(a, "r_ecef", "_m"))]
+            v = vec(row, "v_ecef", "_m_s")
+            worst["v"] = max(worst["v"], norm([x - y for x, y in zip(dr, v)]))
+            # dq/dt = -1/2 (0, w) q for q = q_cam_from_eci (README's convention), w in camera axes.
+            qa, qb, q = quat(a, "q_cam_from_eci"), quat(b, "q_cam_from_eci"), quat(row, "q_cam_from_eci")
+            if sum(x * y for x, y in zip(qa, qb)) < 0:
+                qb = [-x for x in qb]
+            dq = [(x - y) / dt for x, y in zip(qb, qa)]
+            w = [-2.0 * c for c in qmul(dq, qconj(q))[1:]]
+            wc = vec(row, "w_cam_eci", "_rad_s")
+            worst["w"] = max(worst["w"], norm([x - y for x, y in zip(w, wc)]) / max(norm(wc), 1e-3))
+    need(targets > 0, f"{path}: no route row with a target")
+    need(worst["q"] < 1e-12, f"{path}: a quaternion is off unit norm by {worst['q']:.3g}")
+    need(worst["target"] < 1e-7, f"{path}: the target is {worst['target']:.3g} deg from the boresight's ground point")
+    need(worst["v"] < 0.05, f"{path}: v_ecef differs from d r_ecef/dt by {worst['v']:.3g} m/s")
+    need(worst["w"] < 1e-2, f"{path}: w_cam_eci differs from the quaternions' rate by {worst['w']:.3g} (relative)")
+    return (f"{len(rows)} rows, {targets} targets within {worst['target']:.2g} deg of the boresight, "
+            f"v {worst['v']:.2g} m/s, w {worst['w']:.2g} rel.")
+
+
+def mrp_to_quat(s):
+    s2 = sum(x * x for x in s)
+    return [(1 - s2) / (1 + s2)] + [2 * x / (1 + s2) for x in s]
+
+
+def check_represent(fit_path, csv_path):
+    with open(fit_path) as f:
+        fit = json.load(f)
+    need(fit.get("quaternion") == "q_eci_from_cam", f"{fit_path}: unexpected 'quaternion'")
+    _, rows = read_csv(csv_path, GUIDANCE_COLUMNS)
+    checked = 0
+    msg = []
+    for route in fit["routes"]:
+        for key in ("max_angle_error_arcsec", "max_rate_error_deg_s", "intervals"):
+            need(key in route, f"{fit_path}: a route without '{key}'")
+        worst = 0.0
+        for iv in route["intervals"]:
+            c = iv["coefficients"]
+            need(len(c) == 8 and all(len(k) == 3 for k in c), f"{fit_path}: not 8 x 3 coefficients")
+            for row in rows:
+                t = num(row, "t_s")
+                if not (iv["t0_s"] <= t <= iv["t1_s"]) or row["route"] == "-1":
+                    continue
+                s = [sum(c[k][j] * (t - iv["t0_s"]) ** k for k in range(8)) for j in range(3)]
+                q_fit = mrp_to_quat(s)
+                q_csv = qconj(quat(row, "q_cam_from_eci"))  # q_eci_from_cam
+                worst = max(worst, angle_between(q_fit, q_csv))
+                checked += 1
+        worst_arcsec = math.degrees(worst) * 3600
+        need(worst_arcsec <= route["max_angle_error_arcsec"] * 1.01 + 1e-6,
+             f"{fit_path}: the polynomials are {worst_arcsec:.3g} arcsec from the guidance, "
+             f"more than the reported {route['max_angle_error_arcsec']:.3g}")
+        msg.append(f"{worst_arcsec:.2g} <= {route['max_angle_error_arcsec']:.2g}")
+    need(checked > 100, f"{fit_path}: only {checked} samples of the guidance inside the intervals")
+    return f"{checked} samples; angle error (arcsec) measured here <= reported: " + ", ".join(msg)
+
+
+IMV_COLUMNS = ["pitch_deg", "roll_deg", "valid", "yaw_deg", "long_left_mm_s", "long_right_mm_s",
+               "trans_left_mm_s", "trans_right_mm_s"]
+
+
+def check_imv_map(align_path, optimal_path):
+    _, al = read_csv(align_path, IMV_COLUMNS)
+    _, op = read_csv(optimal_path, IMV_COLUMNS)
+    need(len(al) == len(op) == 25, f"expected 5 x 5 points, got {len(al)} and {len(op)}")
+    grid = sorted({(num(r, "pitch_deg"), num(r, "roll_deg")) for r in al})
+    need(grid == [(p, q) for p in (-20, -10, 0, 10, 20) for q in (-20, -10, 0, 10, 20)], f"grid {grid}")
+    worst_long, worse = 0.0, 0
+    for a, o in zip(al, op):
+        need((a["pitch_deg"], a["roll_deg"]) == (o["pitch_deg"], o["roll_deg"]), "rows in different orders")
+        if a["valid"] != "1" or o["valid"] != "1":
+            continue
+        worst_long = max(worst_long, abs(num(a, "long_left_mm_s")), abs(num(a, "long_right_mm_s")))
+        ta = max(abs(num(a, "trans_left_mm_s")), abs(num(a, "trans_right_mm_s")))
+        to = max(abs(num(o, "trans_left_mm_s")), abs(num(o, "trans_right_mm_s")))
+        worse += to > ta + 1e-9
+    # 002 eq 4.5: the alignment law zeroes the longitudinal residual at both edges.
+    need(worst_long < 1e-6, f"alignment: longitudinal residual {worst_long:.3g} mm/s")
+    need(worse == 0, f"optimal worse than alignment at {worse} points")
+    return f"alignment longitudinal {worst_long:.2g} mm/s; optimal no worse at every valid point"
+
+
+def check_summary(csv_path, json_path):
+    header, rows = read_csv(csv_path, SIM_EXTRA)
+    with open(json_path) as f:
+        s = json.load(f)
+    for k in SUMMARY_KEYS:
+        need(k in s and isinstance(s[k], (int, float)) and math.isfinite(s[k]), f"{json_path}: '{k}' missing or not a number")
+    imaging = [r for r in rows if r["route"] != "-1" and r["pointing_error_m"] != ""]
+    need(imaging, f"{csv_path}: no imaging rows")
+    m = max(num(r, "pointing_error_m") for r in imaging)
+    # The summary's maximum is over every control period, the CSV's over its output step: not more.
+    need(m <= s["max_pointing_error_m"] * (1 + 1e-12), f"CSV pointing {m} above the summary's {s['max_pointing_error_m']}")
+    need(m >= 0.5 * s["max_pointing_error_m"], f"CSV pointing {m} far below the summary's {s['max_pointing_error_m']}")
+    need(s["max_attitude_error_arcsec"] <= s["bound_attitude_error_arcsec"], "attitude error above its bound")
+    need(0.0 <= s["saturated_fraction"] <= 1.0, "saturated_fraction outside [0, 1]")
+    return f"{len(rows)} rows; pointing max {m:.3g} m in the CSV, {s['max_pointing_error_m']:.3g} m in the summary"
+
+
+def kvn(path):
+    with open(path) as f:
+        lines = [(n, l.strip()) for n, l in enumerate(f, start=1) if l.strip()]
+    return lines
+
+
+def parse_epoch(text):
+    base, _, frac = text.partition(".")
+    t = datetime.datetime.strptime(base, "%Y-%m-%dT%H:%M:%S")
+    return t.replace(tzinfo=datetime.timezone.utc).timestamp() + (float("0." + frac) if frac else 0.0)
+
+
+def check_ccsds(path, csv_path, kind):
+    lines = kvn(path)
+    vers = "CCSDS_OEM_VERS" if kind == "oem" else "CCSDS_AEM_VERS"
+    need(lines[0][1].split("=")[0].strip() == vers, f"{path}:1: does not start with {vers}")
+    header = dict(tuple(x.strip() for x in l.split("=", 1)) for _, l in lines if "=" in l and not l.startswith("COMMENT"))
+    for k in ("CREATION_DATE", "ORIGINATOR", "OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "TIME_SYSTEM",
+              "START_TIME", "STOP_TIME"):
+        need(k in header, f"{path}: no {k}")
+    if kind == "oem":
+        need(header.get("REF_FRAME") in ("GCRF", "EME2000", "ICRF"), f"{path}: REF_FRAME {header.get('REF_FRAME')}")
+    else:
+        for k in ("REF_FRAME_A", "REF_FRAME_B", "ATTITUDE_DIR", "ATTITUDE_TYPE"):
+            need(k in header, f"{path}: no {k}")
+        need(header["ATTITUDE_TYPE"] == "QUATERNION", f"{path}: ATTITUDE_TYPE {header['ATTITUDE_TYPE']}")
+    texts = [l for _, l in lines]
+    need(texts.count("META_START") == texts.count("META_STOP") >= 1, f"{path}: unbalanced META_START/STOP")
+    if kind == "aem":
+        need(texts.count("DATA_START") == texts.count("DATA_STOP") >= 1, f"{path}: unbalanced DATA_START/STOP")
+    # Data lines: an epoch and numbers, in time order inside [START_TIME, STOP_TIME].
+    t0, t1 = parse_epoch(header["START_TIME"]), parse_epoch(header["STOP_TIME"])
+    data, in_meta = [], False
+    for n, l in lines:
+        if l in ("META_START", "META_STOP"):
+            in_meta = l == "META_START"
+            continue
+        if in_meta or "=" in l or l.startswith("COMMENT") or l in ("DATA_START", "DATA_STOP"):
+            continue
+        w = l.split()
+        need(len(w) == (7 if kind == "oem" else 5), f"{path}:{n}: {len(w)} words")
+        t = parse_epoch(w[0])
+        need(t0 - 1e-6 <= t <= t1 + 1e-6, f"{path}:{n}: epoch outside START/STOP_TIME")
+        need(not data or t > data[-1][0], f"{path}:{n}: epochs not increasing")
+        data.append((t, [float(x) for x in w[1:]]))
+    need(len(data) > 10, f"{path}: only {len(data)} data lines")
+    # The same instants as the CSV rows (t_s from the first), the same states.
+    _, rows = read_csv(csv_path, SIM_EXTRA)
+    by_t = {round(num(r, "t_s"), 6): r for r in rows}
+    worst, matched = 0.0, 0
+    for t, x in data:
+        r = by_t.get(round(t - data[0][0] + num(rows[0], "t_s"), 6))
+        if r is None:
+            continue
+        matched += 1
+        if kind == "oem":  # km and km/s
+            worst = max(worst, norm([x[i] * 1e3 - v for i, v in enumerate(vec(r, "r_eci", "_m"))]))
+        else:
+            need(abs(norm(x) - 1) < 1e-9, f"{path}: quaternion of norm {norm(x)}")
+            q = x if header.get("QUATERNION_TYPE", "FIRST") == "FIRST" else [x[3], x[0], x[1], x[2]]
+            # ADM A2B: q turns frame A (GCRF) onto B (INSTRUMENT_1), so components go as
+            # v_B = q* v_A q: the conjugate of q_cam_from_eci (v_cam = q v_eci q*).
+            if header["ATTITUDE_DIR"] == "B2A":
+                q = qconj(q)
+            worst = max(worst, angle_between(q, qconj(quat(r, "q_cam_from_eci"))))
+    need(matched >= 0.9 * len(data), f"{path}: only {matched} of {len(data)} epochs are rows of {csv_path}")
+    if kind == "oem":
+        need(worst < 1e-3, f"{path}: positions {worst:.3g} m from the CSV's r_eci")
+    else:
+        need(worst < 1e-9, f"{path}: attitudes {worst:.3g} rad from the CSV's q_cam_from_eci")
+    return f"{len(data)} data lines, KVN blocks and keywords in place, {matched} equal to the CSV ({worst:.2g})"
+
+
+def check_replay(path):
+    _, rows = read_csv(path, REPLAY_COLUMNS)
+    worst_q, worst_t, worst_v = 0.0, 0.0, 0.0
+    full = [r for r in rows if r["gap"] == "0" and r["r_eci_x_m"] != ""]
+    need(len(full) > 10, f"{path}: only {len(full)} rows outside gaps")
+    t_ref, utc_ref = num(full[0], "t_s"), parse_epoch(full[0]["time_utc"].rstrip("Z"))
+    for i, r in enumerate(full):
+        if r["q_body_from_eci_w"] != "":
+            worst_q = max(worst_q, abs(norm(quat(r, "q_body_from_eci")) - 1))
+        worst_t = max(worst_t, abs((parse_epoch(r["time_utc"].rstrip("Z")) - utc_ref) - (num(r, "t_s") - t_ref)))
+        if 0 < i < len(full) - 1:
+            a, b = full[i - 1], full[i + 1]
+            dt = num(b, "t_s") - num(a, "t_s")
+            if dt > 3 * (num(r, "t_s") - num(a, "t_s")):
+                continue
+            dr = [(x - y) / dt for x, y in zip(vec(b, "r_eci", "_m"), vec(a, "r_eci", "_m"))]
+            worst_v = max(worst_v, norm([x - y for x, y in zip(dr, vec(r, "v_eci", "_m_s"))]))
+    need(worst_q < 1e-9, f"{path}: quaternion norm off by {worst_q}")
+    need(worst_t < 2e-3, f"{path}: time_utc and t_s disagree by {worst_t} s")  # leap-free span
+    need(worst_v < 1.0, f"{path}: v_eci differs from d r_eci/dt by {worst_v} m/s")
+    return f"{len(rows)} rows; time_utc = t_s within {worst_t:.2g} s; v within {worst_v:.2g} m/s"
+
+
+def main(argv):
+    checks = {"guidance": check_guidance, "represent": check_represent, "imv-map": check_imv_map,
+              "summary": check_summary, "replay": check_replay,
+              "oem": lambda p, c: check_ccsds(p, c, "oem"), "aem": lambda p, c: check_ccsds(p, c, "aem")}
+    if len(argv) < 2 or argv[1] not in checks:
+        print(__doc__)
+        return 2
+    try:
+        print("ok:", checks[argv[1]](*argv[2:]))
+        return 0
+    except Fail as e:
+        print("FAILED:", e)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

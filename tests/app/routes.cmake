@@ -1,7 +1,10 @@
 # vizir-cli guidance on the curve, area, stereo and multi-leg scenarios of tests/data/valid/, and
 # vizir-cli represent on the demo mission: exit 0, the output file exists with rows of the
-# routes and of the slews (route -1) between them, in time order.
-#   Script mode: cmake -DCMD=<cli> "-DARGS=..." -DOUT=<file> -DEXPECT=<regex> -P routes.cmake
+# routes and of the slews (route -1) between them, in time order; with -DREADBACK=scenario the
+# values are checked by readback/readback.py (boresight on the target, v and w against the
+# differences of r and q).
+#   Script mode: cmake -DCMD=<cli> "-DARGS=..." -DOUT=<file> -DEXPECT=<regex> [-DPY=python3
+#   -DREADBACK=<scenario>] -P routes.cmake
 if(CMAKE_SCRIPT_MODE_FILE)
   file(REMOVE ${OUT})
   execute_process(COMMAND ${CMD} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -27,6 +30,14 @@ if(CMAKE_SCRIPT_MODE_FILE)
       set(prev ${t})
     endforeach()
   endif()
+  if(DEFINED READBACK)
+    execute_process(COMMAND ${PY} ${CMAKE_CURRENT_LIST_DIR}/readback/readback.py guidance ${OUT} ${READBACK}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${out}")
+    endif()
+    message(STATUS "${out}")
+  endif()
   message(STATUS "ok")
   return()
 endif()
@@ -37,6 +48,7 @@ foreach(scenario curve area stereo orthodromic_legs)
            COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI}
                    "-DARGS=guidance;${VIZIR_TEST_DATA}/valid/${scenario}.json;--out;${out};--step;0.5"
                    -DOUT=${out} "-DEXPECT=\n[0-9.e+]+,0,;\n[0-9.e+]+,-1," -DCSV=1
+                   -DPY=${VIZIR_PYTHON3} -DREADBACK=${VIZIR_TEST_DATA}/valid/${scenario}.json
                    -P ${CMAKE_CURRENT_LIST_FILE})
   set_tests_properties(cli_guidance_${scenario} PROPERTIES LABELS cli)
 endforeach()

@@ -91,6 +91,13 @@ def rotate(q, v):  # q v q*
     return qmul(qmul(q, [0.0] + list(v)), qconj(q))[1:]
 
 
+def derivative(ta, t, tb, fa, f, fb):
+    """d f/dt at t from three samples at ta < t < tb (second order for unequal steps too)."""
+    h1, h2 = t - ta, tb - t
+    return [(h1 * h1 * y2 - h2 * h2 * y0 + (h2 * h2 - h1 * h1) * y1) / (h1 * h2 * (h1 + h2))
+            for y0, y1, y2 in zip(fa, f, fb)]
+
+
 def norm(v):
     return math.sqrt(sum(x * x for x in v))
 
@@ -155,25 +162,29 @@ def check_guidance(path, scenario):
             a, b = rows[i - 1], rows[i + 1]
             if a["route"] != row["route"] or b["route"] != row["route"]:
                 continue  # differences across a join mix two stretches
-            dt = num(b, "t_s") - num(a, "t_s")
-            dr = [(x - y) / dt for x, y in zip(vec(b, "r_ecef", "_m"), vec(a, "r_ecef", "_m"))]
+            ts = (num(a, "t_s"), num(row, "t_s"), num(b, "t_s"))
+            dr = derivative(*ts, vec(a, "r_ecef", "_m"), vec(row, "r_ecef", "_m"), vec(b, "r_ecef", "_m"))
             v = vec(row, "v_ecef", "_m_s")
             worst["v"] = max(worst["v"], norm([x - y for x, y in zip(dr, v)]))
             # dq/dt = -1/2 (0, w) q for q = q_cam_from_eci (README's convention), w in camera axes.
             qa, qb, q = quat(a, "q_cam_from_eci"), quat(b, "q_cam_from_eci"), quat(row, "q_cam_from_eci")
-            if sum(x * y for x, y in zip(qa, qb)) < 0:
+            if sum(x * y for x, y in zip(qa, q)) < 0:
+                qa = [-x for x in qa]
+            if sum(x * y for x, y in zip(qb, q)) < 0:
                 qb = [-x for x in qb]
-            dq = [(x - y) / dt for x, y in zip(qb, qa)]
+            dq = derivative(*ts, qa, q, qb)
             w = [-2.0 * c for c in qmul(dq, qconj(q))[1:]]
             wc = vec(row, "w_cam_eci", "_rad_s")
-            worst["w"] = max(worst["w"], norm([x - y for x, y in zip(w, wc)]) / max(norm(wc), 1e-3))
+            worst["w"] = max(worst["w"], norm([x - y for x, y in zip(w, wc)]))
     need(targets > 0, f"{path}: no route row with a target")
     need(worst["q"] < 1e-12, f"{path}: a quaternion is off unit norm by {worst['q']:.3g}")
     need(worst["target"] < 1e-7, f"{path}: the target is {worst['target']:.3g} deg from the boresight's ground point")
     need(worst["v"] < 0.05, f"{path}: v_ecef differs from d r_ecef/dt by {worst['v']:.3g} m/s")
-    need(worst["w"] < 1e-2, f"{path}: w_cam_eci differs from the quaternions' rate by {worst['w']:.3g} (relative)")
+    # Central differences at 0.5 s are good to ~1.5e-5 rad/s on the slews' jerk; the Earth's rate
+    # (w_cam_ecef taken for w_cam_eci) is 7.3e-5 rad/s, a sign error twice the rate (1e-3..1e-2).
+    need(worst["w"] < 3e-5, f"{path}: w_cam_eci differs from the quaternions' rate by {worst['w']:.3g} rad/s")
     return (f"{len(rows)} rows, {targets} targets within {worst['target']:.2g} deg of the boresight, "
-            f"v {worst['v']:.2g} m/s, w {worst['w']:.2g} rel.")
+            f"v {worst['v']:.2g} m/s, w {worst['w']:.2g} rad/s")
 
 
 def mrp_to_quat(s):
@@ -340,10 +351,8 @@ def check_replay(path):
         worst_t = max(worst_t, abs((parse_epoch(r["time_utc"].rstrip("Z")) - utc_ref) - (num(r, "t_s") - t_ref)))
         if 0 < i < len(full) - 1:
             a, b = full[i - 1], full[i + 1]
-            dt = num(b, "t_s") - num(a, "t_s")
-            if dt > 3 * (num(r, "t_s") - num(a, "t_s")):
-                continue
-            dr = [(x - y) / dt for x, y in zip(vec(b, "r_eci", "_m"), vec(a, "r_eci", "_m"))]
+            ts = (num(a, "t_s"), num(r, "t_s"), num(b, "t_s"))
+            dr = derivative(*ts, vec(a, "r_eci", "_m"), vec(r, "r_eci", "_m"), vec(b, "r_eci", "_m"))
             worst_v = max(worst_v, norm([x - y for x, y in zip(dr, vec(r, "v_eci", "_m_s"))]))
     need(worst_q < 1e-9, f"{path}: quaternion norm off by {worst_q}")
     need(worst_t < 2e-3, f"{path}: time_utc and t_s disagree by {worst_t} s")  # leap-free span

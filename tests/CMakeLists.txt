@@ -14,6 +14,20 @@ if(rapidcheck_FOUND)
 endif()
 gtest_discover_tests(vizir_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+# Tests that draw text use the suite's own fonts: vizir_use_test_fonts() (tests/fonts).
+if(VIZIR_GUI)
+  include(fonts/test_fonts.cmake)
+  add_test(NAME fonts.everywhere
+           COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+                   -DFONTCONFIG=${CMAKE_BINARY_DIR}/tests/fonts/fonts.conf
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fonts/fonts_everywhere.cmake)
+  set_tests_properties(fonts.everywhere PROPERTIES LABELS ui)
+  vizir_use_test_fonts()
+else()
+  function(vizir_use_test_fonts)
+  endfunction()
+endif()
+
 add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(fuzz)

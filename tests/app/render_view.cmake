@@ -1,8 +1,8 @@
 # vizir-cli render with the scenario's "view" section: demo with a chase view renders with and
 # without --view chase, and a free scenario's view renders; --view free without a free view and
-# an unknown --view exit 2. (Which camera is chosen is asserted on render::withKind in
-# tests/ui/mission_view_test.cpp: the frames are not bit-identical from run to run, so they
-# cannot be compared here.)
+# an unknown --view exit 2. Frames are byte-identical from run to run (render_repeat.cmake), so
+# the camera chosen is compared here too: --view chase on a chase scenario keeps the scenario's
+# camera (the same bytes as without --view), --view orbit replaces it (other bytes).
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   if(TARGET vizir_render)
     add_test(NAME cli.render.mission_view
@@ -41,5 +41,18 @@ function(render_one name mission)
 endfunction()
 render_one(own ${MISSION})
 render_one(own_chase ${MISSION} --view chase)
+render_one(own_orbit ${MISSION} --view orbit)
 render_one(free ${FREE})
-message(STATUS "ok: frames with the scenario's views")
+function(compare a b expect_same)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/${a}/frame_00000.png
+                          ${WORK}/${b}/frame_00000.png RESULT_VARIABLE differ)
+  if(expect_same AND NOT differ EQUAL 0)
+    message(FATAL_ERROR "${a} and ${b} should be the same frame (the same camera)")
+  elseif(NOT expect_same AND differ EQUAL 0)
+    message(FATAL_ERROR "${a} and ${b} should differ (another camera)")
+  endif()
+endfunction()
+compare(own own_chase TRUE)
+compare(own own_orbit FALSE)
+compare(own free FALSE)
+message(STATUS "ok: frames with the scenario's views; --view chase keeps its camera, orbit does not")

@@ -13,3 +13,6 @@ set(VIZIR_OSMESA_ENV QT_QPA_PLATFORM_PLUGIN_PATH=${CMAKE_BINARY_DIR}/plugins/pla
 add_test(NAME render.osmesa COMMAND vizir_render_tests --gtest_filter=-*Xvfb*)
 set_tests_properties(render.osmesa PROPERTIES LABELS render ENVIRONMENT "${VIZIR_OSMESA_ENV}"
                      TIMEOUT 300)
+
+# Last: every test above draws text with the suite's fonts (tests/fonts/test_fonts.cmake).
+vizir_use_test_fonts()

@@ -28,6 +28,11 @@ set_tests_properties(ui.scene_view_test PROPERTIES ENVIRONMENT "${VIZIR_UI_TEST_
 add_test(NAME ui.scene_view_offscreen COMMAND ui_scene_view_test placeholderWithoutOpenGl)
 set_tests_properties(ui.scene_view_offscreen PROPERTIES LABELS ui ENVIRONMENT "${VIZIR_UI_TEST_ENV}"
                      TIMEOUT 120)
+# map_frame_cli_test runs vizir-cli map-frame and compares with the painter in-process.
+if(TARGET vizir-cli)
+  target_compile_definitions(ui_map_frame_cli_test PRIVATE VIZIR_CLI="$<TARGET_FILE:vizir-cli>")
+  add_dependencies(ui_map_frame_cli_test vizir-cli)
+endif()
 
 # Comparing two PNGs from a ctest script: prints the mean |difference| and the share of pixels
 # beyond a channel threshold (image_compare.hpp).
@@ -73,3 +78,6 @@ if(TARGET vizir)
   set_tests_properties(ui.screenshot_osmesa ui.screenshot_xvfb ui.window_vs_headless_3d PROPERTIES
                        LABELS ui ENVIRONMENT "${VIZIR_UI_TEST_ENV}" TIMEOUT 240 SKIP_RETURN_CODE 77)
 endif()
+
+# Last: every test above draws text with the suite's fonts (tests/fonts/test_fonts.cmake).
+vizir_use_test_fonts()

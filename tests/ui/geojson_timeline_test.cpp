@@ -10,6 +10,8 @@
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QtTest>
+#include <algorithm>
+#include <vector>
 
 #include "core/mission/mission_json.hpp"
 #include "core/util/errors.hpp"
@@ -135,15 +137,25 @@ class GeoJsonTimelineTest : public QObject {
     tl->slider()->setValue(tl->slider()->value() + 100);  // 0.1 s steps
     QVERIFY(std::abs(t->time_s() - 710.0) < 1e-6);
     QCOMPARE(w.mapModel()->activeRoute(), 1);
-    // Playback at x1000 for about 0.3 s of wall time moves ~300 s.
+    // Playback at x1000 moves the time forward (however long the machine takes for it), the
+    // map follows every step, and the play button stops it where it is.
     tl->speedBox()->setCurrentIndex(3);
     QCOMPARE(t->speed(), 1000.0);
+    std::vector<double> times;
+    connect(t, &TimeSource::timeChanged, this, [&](double s) {
+      times.push_back(s);
+      QCOMPARE(w.mapModel()->time_s(), s);
+    });
     QTest::mouseClick(tl->playButton(), Qt::LeftButton);
     QVERIFY(t->isPlaying());
-    QTest::qWait(300);
+    QTRY_VERIFY_WITH_TIMEOUT(t->time_s() > 800.0, 60000);
     QTest::mouseClick(tl->playButton(), Qt::LeftButton);
     QVERIFY(!t->isPlaying());
-    QVERIFY2(t->time_s() > 800.0, qPrintable(QString::number(t->time_s())));
+    QVERIFY(times.size() >= 2);
+    QVERIFY(std::is_sorted(times.begin(), times.end()));
+    const double stopped = t->time_s();
+    QCoreApplication::processEvents();
+    QCOMPARE(t->time_s(), stopped);
     QCOMPARE(w.mapModel()->time_s(), t->time_s());
   }
 };

@@ -1,19 +1,25 @@
 // The computation worker: results of the demo mission arrive by queued signal with guidance for
-// every route; the event loop keeps running (a 10 ms timer never waits > 100 ms) while the
-// worker computes; cancel stops a computation; edits are debounced into one computation; a
-// route out of reach is an error naming the route, the others still computed; destroying the
-// controller mid-computation aborts and waits.
-#include <QElapsedTimer>
+// every route; the GUI thread runs its events while the worker computes; cancel stops a
+// computation at its next progress call; edits are debounced into one computation; a route out
+// of reach is an error naming the route, the others still computed; destroying the worker
+// mid-computation aborts and waits. No durations are measured: the worker's progress reports
+// (a direct connection, on the worker thread) wait for the GUI thread where a test needs an
+// order of events, so every check holds however fast or busy the machine is.
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
+#include <atomic>
 #include <memory>
+#include <vector>
 
 #include "core/mission/mission_json.hpp"
 #include "tests/ui/ui_test_support.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/document/replace_mission_command.hpp"
 #include "ui/worker/compute_controller.hpp"
+#include "ui/worker/guidance_worker.hpp"
 
 using namespace vizir;
 using namespace vizir::ui;
@@ -39,6 +45,17 @@ Mission longMission() {
 void setMission(MissionDocument& doc, const Mission& m) {
   doc.undoStack()->push(new ReplaceMissionCommand(&doc, m, QStringLiteral("test")));
 }
+
+/// Counts a worker's signals as they are emitted (direct connections: on the worker thread).
+struct WorkerLog {
+  std::atomic<int> reports{0}, computed{0}, cancelled{0};
+  explicit WorkerLog(GuidanceWorker& w) {
+    QObject::connect(&w, &GuidanceWorker::progressed, &w, [this] { ++reports; }, Qt::DirectConnection);
+    QObject::connect(&w, &GuidanceWorker::computed, &w, [this] { ++computed; }, Qt::DirectConnection);
+    QObject::connect(&w, &GuidanceWorker::computationCancelled, &w, [this] { ++cancelled; },
+                     Qt::DirectConnection);
+  }
+};
 
 }  // namespace
 
@@ -79,34 +96,63 @@ class GuidanceWorkerTest : public QObject {
     QCOMPARE(busy.size(), 2);
   }
 
-  void eventLoopNeverStalls() {
-    MissionDocument doc;
-    ComputeController c(&doc);
-    c.setAutoCompute(false);
-    setMission(doc, longMission());
-    QSignalSpy results(&c, &ComputeController::resultChanged);
-    QElapsedTimer clock, total;
-    qint64 last = 0, maxGap = 0;
-    int ticks = 0;
-    QTimer timer;
-    timer.setInterval(10);
-    connect(&timer, &QTimer::timeout, [&] {
-      const qint64 now = clock.elapsed();
-      maxGap = std::max(maxGap, now - last);
-      last = now;
-      ++ticks;
+  void guiThreadRunsWhileTheWorkerComputes() {
+    // At each of its first 5 progress reports the worker posts an event to the GUI thread and
+    // waits until the GUI thread has run it. Were the computation on the GUI thread, or the GUI
+    // thread blocked until it ends, the first wait would never end (60 s bound: a failure).
+    GuidanceWorker w;
+    QObject gui;  // lives on the GUI thread
+    QSemaphore ran;
+    std::atomic<int> gated{0}, timedOut{0}, onGuiThread{0};
+    std::vector<double> fractions;  // as delivered to the GUI thread
+    bool done = false;
+    ComputeResultPtr result;
+    connect(&w, &GuidanceWorker::progressed, &w, [&](quint64, double, const QString&) {
+      if (QThread::currentThread() == gui.thread()) ++onGuiThread;
+      if (gated >= 5) return;
+      ++gated;
+      QMetaObject::invokeMethod(&gui, [&] { ran.release(); }, Qt::QueuedConnection);
+      if (!ran.tryAcquire(1, 60000)) ++timedOut;
+    }, Qt::DirectConnection);
+    connect(&w, &GuidanceWorker::progressed, &gui, [&](quint64, double f, const QString&) { fractions.push_back(f); });
+    connect(&w, &GuidanceWorker::computed, &gui, [&](quint64, const ComputeResultPtr& r) {
+      result = r;
+      done = true;
     });
-    clock.start();
-    total.start();
-    timer.start();
-    c.compute();
-    QVERIFY(results.wait(120000));
-    timer.stop();
-    const qint64 ms = total.elapsed();
-    qInfo("computation %lld ms, %d ticks, longest gap between 10 ms ticks %lld ms", ms, ticks, maxGap);
-    QVERIFY2(ms > 200, "the computation must be long enough to measure anything");
-    QVERIFY2(maxGap < 100, qPrintable(QStringLiteral("event loop stalled %1 ms").arg(maxGap)));
-    QCOMPARE(c.result()->routes.size(), size_t(27));
+    w.request(longMission());
+    QTRY_VERIFY_WITH_TIMEOUT(done, 120000);
+    QCOMPARE(int(gated), 5);
+    QCOMPARE(int(timedOut), 0);
+    QCOMPARE(int(onGuiThread), 0);
+    QCOMPARE(result->routes.size(), size_t(27));
+    // Progress reached the GUI thread in order, before the result.
+    QVERIFY(fractions.size() > 5);
+    QVERIFY(std::is_sorted(fractions.begin(), fractions.end()));
+    QVERIFY(fractions.back() <= 1.0);
+  }
+
+  void cancelTakesEffectAtTheNextProgressCall() {
+    // The worker stops at its 3rd report until the GUI thread has cancelled: it must then end
+    // with computationCancelled before any further report, and deliver no result.
+    GuidanceWorker w;
+    WorkerLog log(w);
+    QSemaphore cancelled, reached;
+    connect(&w, &GuidanceWorker::progressed, &w, [&] {
+      if (log.reports == 3) {
+        reached.release();
+        cancelled.acquire();
+      }
+    }, Qt::DirectConnection);
+    w.request(longMission());
+    QVERIFY(reached.tryAcquire(1, 60000));
+    w.cancel();
+    cancelled.release();
+    QTRY_COMPARE_WITH_TIMEOUT(int(log.cancelled), 1, 60000);
+    QCOMPARE(int(log.reports), 3);
+    QCOMPARE(int(log.computed), 0);
+    // And the same worker computes the next request to the end.
+    w.request(demo());
+    QTRY_COMPARE_WITH_TIMEOUT(int(log.computed), 1, 60000);
   }
 
   void cancelStopsTheComputation() {
@@ -117,12 +163,17 @@ class GuidanceWorkerTest : public QObject {
     QSignalSpy results(&c, &ComputeController::resultChanged);
     QSignalSpy messages(&c, &ComputeController::message);
     QSignalSpy busy(&c, &ComputeController::busyChanged);
+    // Cancel from the first progress report the GUI thread receives: the computation is under way.
+    bool cancelled = false;
+    connect(&c, &ComputeController::progressed, this, [&] {
+      if (cancelled) return;
+      cancelled = true;
+      QVERIFY(c.isBusy());
+      c.cancel();
+    });
     c.compute();
-    QTest::qWait(50);
-    QVERIFY(c.isBusy());
-    c.cancel();
+    QTRY_VERIFY_WITH_TIMEOUT(cancelled, 60000);
     QTRY_VERIFY_WITH_TIMEOUT(!c.isBusy(), 30000);
-    QTest::qWait(200);
     QCOMPARE(results.size(), 0);
     QVERIFY(!c.result());
     QCOMPARE(messages.last().first().toString(), QStringLiteral("Computation cancelled"));
@@ -142,20 +193,22 @@ class GuidanceWorkerTest : public QObject {
     MissionDocument doc;
     ComputeController c(&doc);
     QSignalSpy results(&c, &ComputeController::resultChanged);
+    QSignalSpy busy(&c, &ComputeController::busyChanged);
     Mission m = demo();
-    QElapsedTimer t;
-    t.start();
+    // Five edits before the event loop runs: none starts a computation by itself...
     for (int i = 0; i < 5; ++i) {
       m.routes[2].start_roll_deg = 10.0 + i;
       setMission(doc, m);
-      QTest::qWait(20);
+      QVERIFY(!c.isBusy());
     }
-    QVERIFY(!c.isBusy());  // still inside the debounce interval
+    // ...and the debounce turns them into ONE computation, of the last state.
     QVERIFY(results.wait(60000));
-    QVERIFY(t.elapsed() >= ComputeController::kDebounce_ms);
-    QTest::qWait(ComputeController::kDebounce_ms + 200);
     QCOMPARE(results.size(), 1);
     QCOMPARE(c.result()->mission.routes[2].start_roll_deg, 14.0);
+    QCOMPARE(busy.size(), 2);  // busy once, idle once
+    // Nothing else was pending: no further computation comes (a late one could only be a bug).
+    QTest::qWait(2 * ComputeController::kDebounce_ms);
+    QCOMPARE(results.size(), 1);
   }
 
   void routeOutOfReachIsAnErrorNamingIt() {
@@ -197,17 +250,35 @@ class GuidanceWorkerTest : public QObject {
   }
 
   void destructionAbortsAndWaits() {
-    MissionDocument doc;
-    auto c = std::make_unique<ComputeController>(&doc);
-    c->setAutoCompute(false);
-    setMission(doc, longMission());
-    c->compute();
-    QTest::qWait(30);
-    QElapsedTimer t;
-    t.start();
-    c.reset();
-    qInfo("destroyed mid-computation in %lld ms", t.elapsed());
-    QVERIFY(t.elapsed() < 5000);
+    // A full run of the long mission gives this many progress reports...
+    int full = 0;
+    {
+      GuidanceWorker w;
+      WorkerLog log(w);
+      w.request(longMission());
+      QTRY_COMPARE_WITH_TIMEOUT(int(log.computed), 1, 120000);
+      full = log.reports;
+    }
+    // ...destroyed right after its first report, the worker gives up at its next progress call
+    // (the destructor raises the flag, then waits for the thread): the destructor returns, no
+    // result comes and the reports stop far short of a full run.
+    auto w = std::make_unique<GuidanceWorker>();
+    WorkerLog log(*w);
+    QSemaphore reached, go;
+    connect(w.get(), &GuidanceWorker::progressed, w.get(), [&] {
+      if (log.reports == 1) {
+        reached.release();
+        go.acquire();
+      }
+    }, Qt::DirectConnection);
+    w->request(longMission());
+    QVERIFY(reached.tryAcquire(1, 60000));
+    go.release();
+    w.reset();
+    qInfo("full run %d progress reports; destroyed after %d", full, int(log.reports));
+    QVERIFY(full > 20);
+    QVERIFY(log.reports < full);
+    QCOMPARE(int(log.computed), 0);
   }
 };
 

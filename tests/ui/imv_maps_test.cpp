@@ -1,8 +1,8 @@
 // The IMV maps dock: marching squares on a cone (iso-lines are circles of the level's radius),
 // round levels and the percentile clip; the view computes the demo mission's map off the GUI
 // thread at a route time and marks the guidance's pitch/roll in the right cell and pixel,
-// invalid cells grey; a long computation is replaced by a new one without blocking the event
-// loop, and the time moving within the tolerance does not recompute.
+// invalid cells grey; a long computation reports progress to the GUI thread and is replaced by
+// a new one, and the time moving within the tolerance does not recompute.
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
@@ -183,25 +183,25 @@ class ImvMapsTest : public QObject {
     longMap.grid_deg = 89.0;
     longMap.step_deg = 0.25;  // 713 x 713 points: seconds
     longMap.t_s = 575.0;
-    const quint64 g1 = computer.request(demo_, longMap);
-    // The event loop keeps running: a 10 ms timer ticks while the map is computed.
-    int ticks = 0;
-    QTimer timer;
-    connect(&timer, &QTimer::timeout, [&] { ++ticks; });
-    timer.start(10);
-    QTest::qWait(300);
-    timer.stop();
-    qInfo("during the long map: %d ticks of a 10 ms timer in 300 ms, %d progress reports", ticks,
-          int(progressed.count()));
-    QVERIFY(ticks >= 10);
-    QVERIFY(computer.isBusy());
-    QVERIFY(computed.isEmpty());
+    // The first progress report reaches the GUI thread while the job runs (the event loop was
+    // free to deliver it); from there a new request replaces the job. The long job's end is
+    // posted after its reports, so it arrives superseded whatever the machine's speed.
+    quint64 g2 = 0;
+    bool busyAtFirstReport = false;
     ImvMapOptions shortMap = longMap;
     shortMap.grid_deg = 10.0;
     shortMap.step_deg = 1.0;
-    const quint64 g2 = computer.request(demo_, shortMap);
+    connect(&computer, &ImvMapComputer::progressed, this, [&] {
+      if (g2) return;
+      busyAtFirstReport = computer.isBusy();
+      g2 = computer.request(demo_, shortMap);
+    });
+    const quint64 g1 = computer.request(demo_, longMap);
+    QVERIFY(computed.wait(60000));
+    QVERIFY(busyAtFirstReport);
+    QVERIFY(progressed.count() >= 1);
+    QCOMPARE(progressed[0][0].value<quint64>(), g1);
     QVERIFY(g2 > g1);
-    QVERIFY(computed.wait(20000));
     QCOMPARE(computed.count(), 1);
     QCOMPARE(computed[0][0].value<quint64>(), g2);
     QCOMPARE(computed[0][1].value<std::shared_ptr<const ImvMapGrid>>()->n, 21);

@@ -212,11 +212,17 @@ class MapEditingTest : public QObject {
     auto* bar = w->findChild<QProgressBar*>(QStringLiteral("computeProgress"));
     QVERIFY(cancel && bar);
     QVERIFY(!cancel->isVisible());
+    // Cancel with the button at the first progress report (the computation is under way).
+    bool clicked = false;
+    connect(w->computation(), &ComputeController::progressed, this, [&] {
+      if (clicked) return;
+      clicked = true;
+      QTest::mouseClick(cancel, Qt::LeftButton);
+    });
     QTest::keyClick(w.get(), Qt::Key_F5);
     QVERIFY(w->computation()->isBusy());
     QVERIFY(cancel->isVisible() && bar->isVisible());
-    QTest::qWait(50);
-    QTest::mouseClick(cancel, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(clicked, 60000);
     QTRY_VERIFY_WITH_TIMEOUT(!w->computation()->isBusy(), 30000);
     QVERIFY(!cancel->isVisible());
     QVERIFY(!w->computation()->result());

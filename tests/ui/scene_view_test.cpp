@@ -1,19 +1,20 @@
 // SceneView (the interactive 3D view) on the project's osmesa platform (ctest ui.scene_view_test):
 // a frame of the demo with the Earth in it; two times differ where the satellite is; a real mouse
 // drag turns the camera, the wheel zooms, a double-click resets; the view kind combo switches to
-// the sensor view; with telemetry, two panes side by side whose overlays differ; playing at x10
-// keeps the event loop responsive while frames keep coming. On Qt's offscreen platform (ctest
-// ui.scene_view_offscreen, placeholderWithoutOpenGl only): no OpenGL, the placeholder text, no
-// crash.
+// the sensor view; with telemetry, two panes side by side whose overlays differ; frames are
+// built off the GUI thread, and playing at x10 they keep coming for later times, then settle on
+// the paused time. On Qt's offscreen platform (ctest ui.scene_view_offscreen,
+// placeholderWithoutOpenGl only): no OpenGL, the placeholder text, no crash.
 #include <QApplication>
 #include <QComboBox>
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
@@ -261,44 +262,36 @@ class SceneViewTest : public QObject {
   }
 
   void playingKeepsTheEventLoopResponsive() {
+    // Behaviour, not durations: a new time returns at once (its frame is built off the GUI
+    // thread and shown later, by the event loop); while the clock plays at x10, frames keep
+    // coming, each for a later time; after a pause the view settles on the paused time.
     if (onOffscreen()) QSKIP("needs OpenGL (the osmesa ctest)");
     SceneView v;
     makeView(v, {640, 400});
     frameAt(v, 535.0, 3);
+    const int before = v.framesShown();
+    v.setTime(536.0);
+    QCOMPARE(v.framesShown(), before);  // nothing drawn inside setTime
+    QTRY_VERIFY_WITH_TIMEOUT(v.framesShown() > before, 20000);
     TimeSource clock;
     clock.setSpan(535.0, 700.0);
-    clock.setTime(535.0);
+    clock.setTime(536.0);
     clock.setSpeed(10.0);
     connect(&clock, &TimeSource::timeChanged, &v, &SceneView::setTime);
-    QElapsedTimer wall;
-    qint64 last = 0, maxGap = 0;
     int ticks = 0;
-    QTimer timer;
-    timer.setInterval(10);
-    connect(&timer, &QTimer::timeout, [&] {
-      const qint64 now = wall.elapsed();
-      maxGap = std::max(maxGap, now - last);
-      last = now;
-      ++ticks;
-    });
-    const int frames0 = v.framesShown();
-    int framesFirstHalf = 0;
-    wall.start();
-    timer.start();
+    connect(&clock, &TimeSource::timeChanged, this, [&] { ++ticks; });
+    std::vector<double> frameTimes;  // the view's time when each frame came
+    connect(&v, &SceneView::frameShown, this, [&] { frameTimes.push_back(v.time_s()); });
     clock.play();
-    QTest::qWait(1000);
-    framesFirstHalf = v.framesShown() - frames0;
-    QTest::qWait(1000);
+    QTRY_VERIFY_WITH_TIMEOUT(frameTimes.size() >= 5 || !clock.isPlaying(), 120000);
     clock.pause();
-    timer.stop();
-    const int frames = v.framesShown() - frames0;
-    qInfo("x10 for %lld ms: %d frames (%d in the first second), t = %.1f s, %d ticks, longest "
-          "gap %lld ms, %.1f frames/s shown",
-          wall.elapsed(), frames, framesFirstHalf, v.time_s(), ticks, maxGap, v.framesPerSecond());
-    QVERIFY(v.time_s() > 550.0);  // the clock really played
-    QVERIFY2(maxGap < 100, qPrintable(QStringLiteral("event loop stalled %1 ms").arg(maxGap)));
-    QVERIFY(framesFirstHalf >= 5);
-    QVERIFY(frames - framesFirstHalf >= 5);  // and kept coming
+    qInfo("x10: %zu frames for %d clock ticks, t = %.1f s", frameTimes.size(), ticks, v.time_s());
+    QVERIFY(frameTimes.size() >= 5);
+    QVERIFY(std::is_sorted(frameTimes.begin(), frameTimes.end()));
+    QVERIFY(frameTimes.back() > frameTimes.front());
+    // Settles on the paused time with a complete frame, the clock and the view agreeing.
+    QTRY_VERIFY_WITH_TIMEOUT(v.complete() && v.time_s() == clock.time_s(), 20000);
+    QVERIFY(v.time_s() > 536.0);
   }
 
   void placeholderWithoutOpenGl() {

@@ -1,13 +1,21 @@
 // The main window with the demo mission computed, at t = 730 s (the orthodromic route being
-// imaged), 1280x800, compared with tests/data/ui/main_window_demo.png within a tolerance; and
-// the map painter alone on a QImage (the path the CLI's picture export takes), compared with
-// map_demo.png; a route out of reach is painted red. Regenerate both with VIZIR_UPDATE_REFERENCE=1 after an intended change, and look.
+// imaged), 1280x800: its layout (the map in the centre taking most of the window, the Mission
+// and Messages docks beside it, nothing overlapping or outside), the map widget showing exactly
+// the painter's picture at whatever size the layout gave it, the summary naming the mission,
+// and a change of time changing the map. No whole-window pixel reference: dock widths follow
+// text metrics and the order in which results arrive, so such a picture failed on other machines
+// and between runs (issue 12). The map painter alone on a QImage (the path of the CLI's
+// picture) is compared with map_demo.png at a fixed size, under the suite's fonts
+// (tests/fonts); a route out of reach is painted red. Regenerate map_demo.png with
+// VIZIR_UPDATE_REFERENCE=1 after an intended change, and look.
+#include <QDockWidget>
 #include <QPainter>
 #include <QPlainTextEdit>
 #include <QTemporaryDir>
 #include <QLabel>
 #include <QStatusBar>
 #include <QtTest>
+#include <vector>
 
 #include "tests/ui/image_compare.hpp"
 #include "tests/ui/ui_test_support.hpp"
@@ -16,6 +24,7 @@
 #include "ui/map/map_model.hpp"
 #include "ui/map/map_painter.hpp"
 #include "ui/map/map_view.hpp"
+#include "ui/map/map_widget.hpp"
 #include "core/mission/mission_json.hpp"
 #include "ui/worker/compute_controller.hpp"
 
@@ -52,24 +61,58 @@ class ScreenshotReferenceTest : public QObject {
     w.resize(1280, 800);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.messages()->clear();  // they carry clock times
-    // The status bar shows the file's full path, which depends on where the tree is checked out.
-    for (QLabel* label : w.statusBar()->findChildren<QLabel*>())
-      if (label->text().endsWith(QStringLiteral("demo.json"))) label->setText(QStringLiteral("demo.json"));
     QApplication::processEvents();
-    const QImage shot = w.grab().toImage();
-    const QString problem = test::checkAgainstReference(shot, kRefDir + "main_window_demo.png",
-                                                        kMaxMeanAbs, kMaxFractionOver);
-    QVERIFY2(problem.isEmpty(), qPrintable(problem));
-    // The tolerance sees a change of time: another footprint, swath and caption.
-    if (qEnvironmentVariableIntValue("VIZIR_UPDATE_REFERENCE") != 1) {
-      w.setMissionTime(770.0);
-      QApplication::processEvents();
-      const auto d = test::compareImages(w.grab().toImage(), QImage(kRefDir + "main_window_demo.png"));
-      qInfo("t = 770 s against the 730 s reference: mean %.3f, %.4f %% over", d.meanAbs,
-            100.0 * d.fractionOver);
-      QVERIFY(d.meanAbs > kMaxMeanAbs || d.fractionOver > kMaxFractionOver);
+    // Layout: the map in the centre, most of the window; the docks on the right, visible,
+    // inside the window, none overlapping the map or each other.
+    MapWidget* map = w.mapWidget();
+    const QRect window = w.rect();
+    const QRect mapRect(map->mapTo(&w, QPoint(0, 0)), map->size());
+    qInfo("window %dx%d, map %dx%d at (%d, %d)", window.width(), window.height(), mapRect.width(),
+          mapRect.height(), mapRect.x(), mapRect.y());
+    QVERIFY(window.contains(mapRect));
+    QVERIFY(mapRect.width() >= window.width() / 2);
+    QVERIFY(mapRect.height() >= window.height() * 3 / 5);
+    std::vector<QRect> docks;
+    for (const char* name : {"missionDock", "messagesDock"}) {
+      auto* dock = w.findChild<QDockWidget*>(QString::fromLatin1(name));
+      QVERIFY2(dock && dock->isVisible(), name);
+      const QRect r(dock->mapTo(&w, QPoint(0, 0)), dock->size());
+      QVERIFY2(window.contains(r), name);
+      QVERIFY2(!r.intersects(mapRect), name);
+      QVERIFY2(r.left() >= mapRect.right(), name);  // right of the map
+      QVERIFY2(r.width() > 100 && r.height() > 50, name);
+      for (const QRect& other : docks) QVERIFY2(!r.intersects(other), name);
+      docks.push_back(r);
     }
+    QVERIFY(w.messages()->isVisible());
+    // The summary names the mission and its routes.
+    auto* summary = w.findChild<QWidget*>(QStringLiteral("missionSummary"));
+    QVERIFY(summary);
+    QString text;
+    for (QLabel* l : summary->findChildren<QLabel*>()) text += l->text() + QLatin1Char('\n');
+    QVERIFY2(text.contains(QStringLiteral("demo")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("3 routes")), qPrintable(text));
+    // The map widget shows the painter's picture of the window's model, pixel for pixel.
+    auto painted = [&] {
+      QImage img(map->size(), QImage::Format_RGB32);
+      img.fill(Qt::black);
+      QPainter p(&img);
+      paintMap(p, map->view(), *map->model());
+      return img;
+    };
+    const QImage shown730 = map->grab().toImage();
+    const auto d730 = test::compareImages(shown730, painted(), 0);
+    QVERIFY(d730.sameSize);
+    QCOMPARE(d730.fractionOver, 0.0);
+    QCOMPARE(map->model()->time_s(), 730.0);
+    // A change of time reaches the map: another footprint, swath and caption.
+    w.setMissionTime(770.0);
+    QApplication::processEvents();
+    QCOMPARE(map->model()->time_s(), 770.0);
+    const auto moved = test::compareImages(map->grab().toImage(), shown730, 48);
+    qInfo("map at 770 s against 730 s: %.4f %% of the pixels differ clearly", 100.0 * moved.fractionOver);
+    QVERIFY(moved.fractionOver > 0.0001);
+    QCOMPARE(test::compareImages(map->grab().toImage(), painted(), 0).fractionOver, 0.0);
   }
 
   void mapPainterOnAnImage() {

@@ -125,20 +125,32 @@ TEST(ErrorBounds, ClosedLoopWithDisturbancesStaysInside) {
 }
 
 TEST(ErrorBounds, PointingImvAndCurvatureEstimates) {
+  // Expected values worked out by hand from 000 §3.4 and eq 12 with these numbers (not the
+  // code's expressions): range 622 km, |dpsi| = 1e-5 rad -> 6.22 m on the ground.
   EXPECT_NEAR(pointingErrorEstimate_m(622e3, 1e-5), 6.22, 1e-12);
+  // f = 6 m, |dpsi| = 1e-5 rad, |dw| = 1e-6 rad/s, w0 = 0.01 rad/s, V = 0.05 m/s:
+  // dV2 = f |dpsi| (w0 + w_E) + f |dw| = 6e-5 x 0.0100729212 + 6e-6 = 6.6043752695e-6 m/s,
+  // dV3 = dV2 + V |dpsi| = 7.1043752695e-6 m/s.
   const ImvErrorEstimate e = imvErrorEstimate(6.0, 1e-5, 1e-6, 0.01, 0.05);
-  const double common = 6.0 * 1e-5 * (0.01 + kEarthRate_rad_s) + 6.0 * 1e-6;
-  EXPECT_NEAR(e.longitudinal_m_s, common, 1e-18);
-  EXPECT_NEAR(e.transverse_m_s, common + 0.05 * 1e-5, 1e-18);
-  // Seed 000 §4: J diagonal 0.7 .. 0.5, M0 = 1e-3 N m: w_max = sqrt(1e-3 / 0.2) = 0.0707 rad/s;
-  // f = 6 m, V = 50 mm/s, nadir slant range 7000 - 6378 km -> kappa_max ~ 8.8e-6 1/m (the seed's
-  // route has kappa < 1e-6).
+  EXPECT_NEAR(e.longitudinal_m_s, 6.6043752695e-6, 1e-15);
+  EXPECT_NEAR(e.transverse_m_s, 7.1043752695e-6, 1e-15);
+  // Invariants: no error, no IMV error; linear in f.
+  const ImvErrorEstimate zero = imvErrorEstimate(6.0, 0.0, 0.0, 0.01, 0.05);
+  EXPECT_EQ(zero.longitudinal_m_s, 0.0);
+  EXPECT_EQ(zero.transverse_m_s, 0.0);
+  EXPECT_NEAR(imvErrorEstimate(12.0, 1e-5, 1e-6, 0.01, 0.05).longitudinal_m_s, 2.0 * e.longitudinal_m_s, 1e-18);
+  // Seed 000 §4: J diagonal 0.7 .. 0.5, M0 = 1e-3 N m: w_max = sqrt(1e-3 / 0.2) = 0.0707107 rad/s;
+  // f = 6 m, V = 50 mm/s, nadir slant range 7000 - 6378.137 km: eq 12,
+  // kappa = 3 sqrt(3) f (w_max - 2 w_E) / (8 d V) = 31.1769 x 0.0705648 / 248745.2 = 8.8443670674e-6
+  // 1/m (the seed's route has kappa < 1e-6, well inside).
   const double wmax = maxRateEstimate_rad_s(1e-3, test::seed_inertia());
-  EXPECT_NEAR(wmax, std::sqrt(1e-3 / 0.2), 1e-12);
+  EXPECT_NEAR(wmax, 7.0710678119e-2, 1e-12);
   const double k = curvatureLimit_1_m(6.0, wmax, 7000e3 - 6378.137e3, 0.05);
-  EXPECT_NEAR(k, 6.0 * 3 * std::sqrt(3.0) * (wmax - 2 * kEarthRate_rad_s) / (8 * 621.863e3 * 0.05), 1e-15);
-  EXPECT_GT(k, 1e-6);
-  EXPECT_LT(k, 1e-5);
+  EXPECT_NEAR(k, 8.8443670674e-6, 1e-15);
+  // The rate budget spent on the Earth's rotation alone leaves no curvature; halving the
+  // range doubles the limit.
+  EXPECT_NEAR(curvatureLimit_1_m(6.0, 2 * kEarthRate_rad_s, 621.863e3, 0.05), 0.0, 1e-18);
+  EXPECT_NEAR(curvatureLimit_1_m(6.0, wmax, 0.5 * 621.863e3, 0.05), 2.0 * k, 1e-15);
 }
 
 }  // namespace

@@ -58,11 +58,14 @@ TEST(ImvMap, AlignmentMapMatchesFigs51And52) {
               "(exact eq 3.22 yaw), %.3g mm/s (yaw 0)\n", valid, max_long * 1e3, max_trans * 1e3,
               max_trans_yaw0 * 1e3);
   EXPECT_GT(valid, 3000);
-  EXPECT_LT(max_long, 0.05e-3);
-  EXPECT_GT(max_trans, 0.1e-3);
+  EXPECT_LT(max_long, 0.05e-3);  // fig 5.1
+  // Fig 5.2 shows "up to a few mm/s", which both yaws satisfy: the seed's bound cannot tell the
+  // eq 3.22 yaw from none. The measured maxima can (0.51 vs 1.19 mm/s): the map is a
+  // deterministic computation on a fixed grid, so 2 % is room for rounding across compilers
+  // and libm only; a change of the yaw law moves them by far more.
   EXPECT_LT(max_trans, 6e-3);
-  EXPECT_GT(max_trans_yaw0, 1e-3);
-  EXPECT_LT(max_trans_yaw0, 10e-3);
+  EXPECT_NEAR(max_trans, 0.51e-3, 0.02 * 0.51e-3);
+  EXPECT_NEAR(max_trans_yaw0, 1.19e-3, 0.02 * 1.19e-3);
 }
 
 TEST(ImvMap, OptimalMapMatchesFig510) {

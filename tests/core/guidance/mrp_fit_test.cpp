@@ -87,6 +87,7 @@ TEST(MrpFit, ConstantOffsetHasZeroRateError) {
 // 001 table 1: T, max angle error (arcsec), max rate error (deg/s).
 struct TableRow {
   double T_s, angle_arcsec, rate_deg_s;
+  double measured_angle_arcsec, measured_rate_deg_s;  ///< ours (README), for the tight check
 };
 
 TEST(MrpFit, AtLeastAsAccurateAsTable1) {
@@ -94,8 +95,9 @@ TEST(MrpFit, AtLeastAsAccurateAsTable1) {
   GuidanceOptions options;
   options.only_route = 0;  // 001's setting: SSO 600 km, node 131 deg, 535 s, roll -30, pitch 20
   const auto plan = GuidancePlan::compute(m, options);
-  const TableRow seed[] = {{4, 2e-4, 1.5e-7}, {10, 2e-3, 4e-7}, {20, 0.01, 1.5e-6},
-                           {40, 0.03, 2e-6}, {80, 1.5, 6e-5}};
+  const TableRow seed[] = {{4, 2e-4, 1.5e-7, 4.8e-7, 6.5e-10}, {10, 2e-3, 4e-7, 1.2e-6, 6.5e-10},
+                           {20, 0.01, 1.5e-6, 6.1e-6, 1.0e-9}, {40, 0.03, 2e-6, 7.2e-4, 4.46e-8},
+                           {80, 1.5, 6e-5, 0.379, 1.14e-5}};
   for (const TableRow& row : seed) {
     const auto rep = representGuidance(*plan, row.T_s, 0.01);
     ASSERT_EQ(rep.size(), 1u);
@@ -103,8 +105,19 @@ TEST(MrpFit, AtLeastAsAccurateAsTable1) {
     const double rate = rep[0].max_rate_error_rad_s * kRadToDeg;
     std::printf("T = %4.0f s: angle %.3g arcsec (seed %.3g), rate %.3g deg/s (seed %.3g)\n",
                 row.T_s, angle, row.angle_arcsec, rate, row.rate_deg_s);
-    EXPECT_LE(angle, row.angle_arcsec) << row.T_s;
+    EXPECT_LE(angle, row.angle_arcsec) << row.T_s;  // the seed's table
     EXPECT_LE(rate, row.rate_deg_s) << row.T_s;
+    // The seed's limits sit up to 400 times above our errors: a regression could grow them
+    // that much unseen. The measured errors (README) bound them tightly: within 5 % where the
+    // fit's truncation dominates (T >= 40 s); below, the errors are at rounding level
+    // (1e-11 rad), so only a factor 3 above the measured value is asked.
+    const double tight = row.T_s >= 40 ? 1.05 : 3.0;
+    EXPECT_LE(angle, tight * row.measured_angle_arcsec) << row.T_s;
+    EXPECT_LE(rate, tight * row.measured_rate_deg_s) << row.T_s;
+    if (row.T_s >= 40) {
+      EXPECT_GE(angle, row.measured_angle_arcsec / 1.05) << row.T_s;
+      EXPECT_GE(rate, row.measured_rate_deg_s / 1.05) << row.T_s;
+    }
     EXPECT_EQ(rep[0].intervals.size(), static_cast<size_t>(std::ceil(80.0 / row.T_s - 1e-9)));
   }
 }

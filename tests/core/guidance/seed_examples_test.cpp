@@ -79,26 +79,37 @@ TEST(Seed002WorkedExample, RangesAndLongitudinalImvAtTheArrayEdges) {
 // compensation -3.206 deg (+-0.003) near the ascending node: the yaw that zeroes the transverse
 // image motion at the centre with the pointing law's own rate. Orekit's nadir is geodetic: our
 // zero-pitch law at roll 0 with the geodetic vertical solves exactly that condition.
+// Signs: Orekit's yaw turns about its +Z, the nadir; our program yaw (002 eq 3.2) about +Y, the
+// local up. So Orekit's -3.206 deg is +3.206 deg here. Physically: at the ascending node of a
+// prograde orbit the ground drifts east under the track, the image moves to the left of the
+// flight, and the columns must turn left (positive about up); at the descending node, right.
 TEST(OrekitYawCompensation, ZeroPitchAtRollZeroGivesTheReferenceYaw) {
   const Mission m = circularMission(7178.0 - 6378.137, 50.0);
-  const GuidanceEnvironment env(m, 0.0, 100.0, Ellipsoid(6378136.46, 1.0 / 298.257222101));
-  const SpacecraftSample s = env.at(0.0);
-  auto yawOf = [&](const Eigen::Quaterniond& q_cam_from_ecef) {
+  const double period_s = 2.0 * M_PI * std::sqrt(std::pow(7178e3, 3) / 3.986004418e14);
+  const GuidanceEnvironment env(m, 0.0, period_s, Ellipsoid(6378136.46, 1.0 / 298.257222101));
+  auto yawAt = [&](const Eigen::Quaterniond& q_cam_from_ecef, double t_s) {
+    const SpacecraftSample s = env.at(t_s);
     const ProgramAngles a = programAnglesFrom(s.R_orbital_from_eci * s.R_ecef_from_eci.transpose() *
                                               q_cam_from_ecef.toRotationMatrix().transpose());
-    return std::abs(a.yaw_rad) * kRadToDeg;
+    return a.yaw_rad * kRadToDeg;
   };
+  const SpacecraftSample s = env.at(0.0);
   const ZeroPitchLaw geodetic(env, 0.0, 0.0, 10.0, VerticalKind::Geodetic);
-  EXPECT_NEAR(yawOf(geodetic.q_cam_from_ecef(0.0)), 3.206, 0.005);  // measured 3.2068
+  EXPECT_NEAR(yawAt(geodetic.q_cam_from_ecef(0.0), 0.0), -(-3.206), 0.005);  // measured +3.2068
+
+  // The descending node, half an orbit later: the same magnitude, the other sign.
+  const double t_desc = 0.5 * period_s;
+  const ZeroPitchLaw descending(env, 0.0, t_desc, t_desc + 10.0, VerticalKind::Geodetic);
+  EXPECT_NEAR(yawAt(descending.q_cam_from_ecef(t_desc), t_desc), -3.206, 0.01);
 
   // The seed's geocentric orbital frame turns differently from the geodetic vertical (the
   // deflection of the vertical changes with latitude, fastest at the equator): 3.227 deg.
   const ZeroPitchLaw geocentric(env, 0.0, 0.0, 10.0, VerticalKind::Geocentric);
-  EXPECT_NEAR(yawOf(geocentric.q_cam_from_ecef(0.0)), 3.227, 0.002);
+  EXPECT_NEAR(yawAt(geocentric.q_cam_from_ecef(0.0), 0.0), 3.227, 0.002);
 
   // Eq 3.22 (a sight line that does not turn inertially, W_zp = 0) is far off, about 2.85 deg:
   // the trap of models.md §5.1.
-  const double yaw322 = yawOf(trackStartAttitude(env, s, 0.0, 0.0, std::nullopt));
+  const double yaw322 = yawAt(trackStartAttitude(env, s, 0.0, 0.0, std::nullopt), 0.0);
   EXPECT_NEAR(yaw322, 2.85, 0.05);
   EXPECT_GT(3.206 - yaw322, 0.3);
 }

@@ -2,7 +2,10 @@
 // at its edges, smear over the TDI time, verdict.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "core/imaging/image_quality.hpp"
 
@@ -26,20 +29,49 @@ struct Nadir {
   }
 };
 
-TEST(ImageQuality, LineRateAndSmearFollowTheDefinitions) {
+// The image velocity at a focal-plane point measured without the IMV model: the ground point
+// under it (ray and WGS-84 ellipsoid solved here), re-projected (x = -f P_X / P_Z,
+// z = -f P_Y / P_Z) from the camera moved by +-dt (r + v t, R(t) = exp(-[w]x t) R), central
+// difference.
+Eigen::Vector2d reprojectedVelocity(const Nadir& n, double x_m, double z_m) {
+  const double f = n.cam.focal_length_m;
+  const Eigen::Vector3d d = (n.pose.R_cam_from_ecef.transpose() * Eigen::Vector3d(-x_m / f, -z_m / f, 1.0)).normalized();
+  const double a = 6378137.0, b = a * (1.0 - 1.0 / 298.257223563);
+  const Eigen::Vector3d r = n.pose.r_ecef_m;
+  const Eigen::Vector3d s(1 / (a * a), 1 / (a * a), 1 / (b * b));
+  const double A = (d.array().square() * s.array()).sum(), B = 2 * (r.array() * d.array() * s.array()).sum(),
+               C = (r.array().square() * s.array()).sum() - 1;
+  const Eigen::Vector3d g = r + (-B - std::sqrt(B * B - 4 * A * C)) / (2 * A) * d;
+  auto image = [&](double t) {
+    const Eigen::Vector3d w = n.pose.w_cam_ecef_rad_s;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(-w.norm() * t, w.normalized()).toRotationMatrix() * n.pose.R_cam_from_ecef;
+    const Eigen::Vector3d P = R * (g - (r + n.pose.v_ecef_m_s * t));
+    return Eigen::Vector2d(-f * P.x() / P.z(), -f * P.y() / P.z());
+  };
+  const double dt = 1e-3;
+  return (image(dt) - image(-dt)) / (2 * dt);
+}
+
+TEST(ImageQuality, LineRateResidualsAndSmearAgainstReprojection) {
   const Nadir n(1);
   const auto q = zoneQuality(n.earth, n.cam, n.pose, 0, 0, 0.0);
   ASSERT_TRUE(q);
-  const auto c = imvAt(n.earth, n.pose, {0, 0}, n.cam.focal_length_m, 0.0);
-  const auto l = imvAt(n.earth, n.pose, {0, -0.0729}, n.cam.focal_length_m, 0.0);
-  EXPECT_DOUBLE_EQ(q->line_speed_m_s, c->vx_m_s);
-  EXPECT_DOUBLE_EQ(q->line_rate_hz, c->vx_m_s / 9e-6);
-  EXPECT_DOUBLE_EQ(q->long_left_m_s, l->vx_m_s - c->vx_m_s);
-  const double worst = std::max({std::abs(q->long_left_m_s), std::abs(q->long_right_m_s), q->trans_max_m_s});
-  EXPECT_NEAR(q->smear_px, worst * 128 / c->vx_m_s, 1e-12);
-  EXPECT_EQ(q->verdict, smearVerdict(q->smear_px));
-  // The cross-track velocity (1 km/s) smears the image across the columns: transverse residual.
-  EXPECT_GT(q->trans_max_m_s, 1e-3);
+  const Eigen::Vector2d c = reprojectedVelocity(n, 0.0, 0.0), l = reprojectedVelocity(n, 0.0, -0.0729),
+                        r = reprojectedVelocity(n, 0.0, 0.0729);
+  // By hand at the centre: the pitch rate was chosen to leave V* = 0.05 m/s along the columns
+  // (f (7000 / 500e3) cancelled, V*/f added), and the 1 km/s cross-track velocity gives
+  // f x 1000 / 500e3 = 0.012 m/s across them.
+  EXPECT_NEAR(c.x(), 0.05, 1e-6);
+  EXPECT_NEAR(std::abs(c.y()), 0.012, 1e-6);
+  EXPECT_NEAR(q->line_speed_m_s, c.x(), 1e-9);
+  EXPECT_NEAR(q->line_rate_hz, 0.05 / 9e-6, 1e-3);  // 5555.6 lines/s at 9 um pixels
+  EXPECT_NEAR(q->long_left_m_s, l.x() - c.x(), 1e-9);
+  EXPECT_NEAR(q->long_right_m_s, r.x() - c.x(), 1e-9);
+  EXPECT_NEAR(q->trans_max_m_s, std::max({std::abs(l.y()), std::abs(c.y()), std::abs(r.y())}), 1e-9);
+  // 002 §1.2: over 128 TDI stages the transverse 0.012 m/s drifts 0.012 x 128 / 0.05 = 30.7 px.
+  EXPECT_NEAR(q->smear_px, q->trans_max_m_s * 128 / 0.05, 1e-6);
+  EXPECT_GT(q->smear_px, 30.0);
+  EXPECT_EQ(q->verdict, SmearVerdict::Fail);
 }
 
 TEST(ImageQuality, ZonesCutTheLongitudinalResidual) {

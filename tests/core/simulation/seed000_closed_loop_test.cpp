@@ -39,10 +39,17 @@ TEST(Seed000ClosedLoop, RouteL1000IsImagedWithin15mAndSmallImvError) {
   EXPECT_GT(s.analysis.max_curvature_1_m, 5e-7);
   EXPECT_EQ(s.figures.saturated_fraction, 0.0);
   EXPECT_EQ(s.figures.boresight_missed_fraction, 0.0);
-  EXPECT_LT(s.figures.max_pointing_error_m, 15.0);
+  EXPECT_LT(s.figures.max_pointing_error_m, 15.0);  // the seed's claim
   EXPECT_LT(s.figures.max_imv_long_error_m_s, 0.005e-3);  // 0.01 % of V
   EXPECT_LT(s.figures.max_imv_trans_error_m_s, 0.005e-3);
   EXPECT_LT(s.analysis.peak_torque_ratio, 0.1);
+  // The seed's 15 m passes a loop 300 times worse than ours: as a regression limit it is blind.
+  // The measured figures (README) are those of a deterministic RK4 loop; 5 % leaves room for
+  // rounding across compilers only, so a change in the controller, the reference or the
+  // dynamics shows here.
+  EXPECT_NEAR(s.figures.max_pointing_error_m, 0.052, 0.05 * 0.052);
+  EXPECT_NEAR(s.figures.max_imv_long_error_m_s, 3.6e-7, 0.05 * 3.6e-7);
+  EXPECT_NEAR(s.analysis.max_curvature_1_m, 7.1e-7, 0.05 * 7.1e-7);
 }
 
 // Our pass and window (seed000_case.hpp) need 2/3 of M0 = 1e-3 N m for l = 3000: the seed's

@@ -17,10 +17,10 @@ gtest_discover_tests(vizir_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cor
 # Tests that draw text use the suite's own fonts: vizir_use_test_fonts() (tests/fonts).
 if(VIZIR_GUI)
   include(fonts/test_fonts.cmake)
+  find_program(VIZIR_PYTHON3 python3 REQUIRED)
   add_test(NAME fonts.everywhere
-           COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
-                   -DFONTCONFIG=${CMAKE_BINARY_DIR}/tests/fonts/fonts.conf
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fonts/fonts_everywhere.cmake)
+           COMMAND ${VIZIR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fonts/fonts_everywhere.py
+                   ${CMAKE_CTEST_COMMAND} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/tests/fonts/fonts.conf)
   set_tests_properties(fonts.everywhere PROPERTIES LABELS ui)
   vizir_use_test_fonts()
 else()

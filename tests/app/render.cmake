@@ -3,10 +3,12 @@ if(TARGET vizir_render)
   set(VIZIR_DEMO ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
   add_test(NAME cli.render.frames
            COMMAND ${CMAKE_COMMAND} -DVIZIR_CLI=${VIZIR_CLI} -DMISSION=${VIZIR_DEMO}
+                   -DDIFF=$<TARGET_FILE:vizir_image_diff>
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_frames -P
                    ${CMAKE_CURRENT_LIST_DIR}/render_frames.cmake)
   add_test(NAME cli.render.reproducible
            COMMAND ${CMAKE_COMMAND} -DVIZIR_CLI=${VIZIR_CLI} -DMISSION=${VIZIR_DEMO}
+                   -DDIFF=$<TARGET_FILE:vizir_image_diff>
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_repeat -P
                    ${CMAKE_CURRENT_LIST_DIR}/render_repeat.cmake)
   set_tests_properties(cli.render.reproducible PROPERTIES LABELS render TIMEOUT 120)

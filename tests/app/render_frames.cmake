@@ -1,7 +1,7 @@
 # cmake -P helper: `vizir-cli render` writes frame_00000.png and frame_00001.png (no temp files
 # left), at the asked size, headless (QT_QPA_PLATFORM unset: the osmesa plugin is found by the
-# executable itself); frame k is the picture of time from + k / fps: the same bytes as a
-# render of that time alone (frames are reproducible, render_repeat.cmake), and the two differ.
+# executable itself); frame k is the picture of time from + k / fps: the same picture as a
+# render of that time alone (scripts/same_picture.cmake), and the two differ.
 # Included by tests/app/CMakeLists.txt it defines nothing.
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   return()
@@ -24,6 +24,7 @@ file(READ ${WORK}/frames/frame_00000.png header LIMIT 24 HEX)
 if(NOT header MATCHES "^89504e470d0a1a0a0000000d49484452000000a00000005a$")
   message(FATAL_ERROR "not a 160x90 PNG: ${header}")
 endif()
+include(${CMAKE_CURRENT_LIST_DIR}/scripts/same_picture.cmake)
 foreach(k 0 1)
   set(t 720)
   if(k EQUAL 1)
@@ -34,15 +35,7 @@ foreach(k 0 1)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "render at ${t} failed (${rc}): ${err}")
   endif()
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/frames/frame_0000${k}.png
-                          ${WORK}/alone_${k}/frame_00000.png RESULT_VARIABLE differ)
-  if(NOT differ EQUAL 0)
-    message(FATAL_ERROR "frame_0000${k}.png is not the picture of t = ${t} s")
-  endif()
+  vizir_compare_pictures(${WORK}/frames/frame_0000${k}.png ${WORK}/alone_${k}/frame_00000.png SAME)
 endforeach()
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/frames/frame_00000.png
-                        ${WORK}/frames/frame_00001.png RESULT_VARIABLE differ)
-if(differ EQUAL 0)
-  message(FATAL_ERROR "720 s and 720.5 s gave the same picture")
-endif()
+vizir_compare_pictures(${WORK}/frames/frame_00000.png ${WORK}/frames/frame_00001.png DIFFERENT)
 message(STATUS "ok: 2 frames, each the picture of its time")

@@ -1,12 +1,13 @@
 # vizir-cli render with the scenario's "view" section: demo with a chase view renders with and
 # without --view chase, and a free scenario's view renders; --view free without a free view and
-# an unknown --view exit 2. Frames are byte-identical from run to run (render_repeat.cmake), so
-# the camera chosen is compared here too: --view chase on a chase scenario keeps the scenario's
-# camera (the same bytes as without --view), --view orbit replaces it (other bytes).
+# an unknown --view exit 2. Frames of one state agree from run to run to rounding
+# (scripts/same_picture.cmake, as render_repeat.cmake asserts), so the camera chosen is compared
+# here too: --view chase on a chase scenario keeps the scenario's camera (the same picture as
+# without --view), --view orbit replaces it (another picture).
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   if(TARGET vizir_render)
     add_test(NAME cli.render.mission_view
-             COMMAND ${CMAKE_COMMAND} -DVIZIR_CLI=${VIZIR_CLI}
+             COMMAND ${CMAKE_COMMAND} -DVIZIR_CLI=${VIZIR_CLI} -DDIFF=$<TARGET_FILE:vizir_image_diff>
                      -DMISSION=${VIZIR_TEST_DATA}/valid/demo_chase_view.json
                      -DFREE=${VIZIR_TEST_DATA}/valid/demo_free_view.json
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_view -P
@@ -43,16 +44,8 @@ render_one(own ${MISSION})
 render_one(own_chase ${MISSION} --view chase)
 render_one(own_orbit ${MISSION} --view orbit)
 render_one(free ${FREE})
-function(compare a b expect_same)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/${a}/frame_00000.png
-                          ${WORK}/${b}/frame_00000.png RESULT_VARIABLE differ)
-  if(expect_same AND NOT differ EQUAL 0)
-    message(FATAL_ERROR "${a} and ${b} should be the same frame (the same camera)")
-  elseif(NOT expect_same AND differ EQUAL 0)
-    message(FATAL_ERROR "${a} and ${b} should differ (another camera)")
-  endif()
-endfunction()
-compare(own own_chase TRUE)
-compare(own own_orbit FALSE)
-compare(own free FALSE)
+include(${CMAKE_CURRENT_LIST_DIR}/scripts/same_picture.cmake)
+vizir_compare_pictures(${WORK}/own/frame_00000.png ${WORK}/own_chase/frame_00000.png SAME)
+vizir_compare_pictures(${WORK}/own/frame_00000.png ${WORK}/own_orbit/frame_00000.png DIFFERENT)
+vizir_compare_pictures(${WORK}/own/frame_00000.png ${WORK}/free/frame_00000.png DIFFERENT)
 message(STATUS "ok: frames with the scenario's views; --view chase keeps its camera, orbit does not")

@@ -149,8 +149,10 @@ class GeoJsonTimelineTest : public QObject {
     QTest::mouseClick(tl->playButton(), Qt::LeftButton);
     QVERIFY(t->isPlaying());
     QTRY_VERIFY_WITH_TIMEOUT(t->time_s() > 800.0, 60000);
-    QTest::mouseClick(tl->playButton(), Qt::LeftButton);
+    // A loaded machine's long ticks may have carried it to the span's end, where it stops.
+    if (t->isPlaying()) QTest::mouseClick(tl->playButton(), Qt::LeftButton);
     QVERIFY(!t->isPlaying());
+    QVERIFY(t->time_s() <= t->end_s());
     QVERIFY(!times.empty());
     QVERIFY(std::is_sorted(times.begin(), times.end()));
     const double stopped = t->time_s();

@@ -14,6 +14,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QScreen>
 #include <QToolButton>
 #include <QActionGroup>
 #include <QTreeWidget>
@@ -25,6 +26,7 @@
 #include <QTime>
 #include <QToolBar>
 #include <QUndoStack>
+#include <algorithm>
 #include <exception>
 #include <utility>
 
@@ -36,6 +38,7 @@
 #include "ui/document/geojson_routes.hpp"
 #include "ui/imv/imv_maps_view.hpp"
 #include "ui/imv/imv_view.hpp"
+#include "ui/main_window/dock_action.hpp"
 #include "ui/map/map_model.hpp"
 #include "ui/plots/plots_panel.hpp"
 #include "ui/map/map_route_editor.hpp"
@@ -57,7 +60,15 @@ namespace {
 const char* const kGeometryKey = "mainWindow/geometry";
 const char* const kStateKey = "mainWindow/state";
 // Bump when docks or tool bars change so an old saved state is not applied to a new layout.
-constexpr int kLayoutVersion = 4;
+constexpr int kLayoutVersion = 5;
+
+/// The platform's bindings of `standard` followed by those of `extra` it lacks.
+QList<QKeySequence> withKeys(QKeySequence::StandardKey standard, std::initializer_list<QKeyCombination> extra) {
+  QList<QKeySequence> keys = QKeySequence::keyBindings(standard);
+  for (QKeyCombination k : extra)
+    if (!keys.contains(QKeySequence(k))) keys << QKeySequence(k);
+  return keys;
+}
 
 QStringList toQStringList(const std::vector<std::string>& v) {
   QStringList out;
@@ -103,7 +114,38 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   updateTitle();
   updateFileLabel();
   resize(1280, 800);
-  if (options_.persistLayout) restoreLayout();
+  // The first window fills the screen: its available geometry (a window manager's panels
+  // excluded), maximized where there is a window manager to do it.
+  if (options_.persistLayout && !(layoutRestored_ = restoreLayout())) {
+    if (QScreen* sc = screen()) setGeometry(sc->availableGeometry());
+    setWindowState(windowState() | Qt::WindowMaximized);
+  }
+  // Docks moved by the user keep their place and size.
+  for (QDockWidget* d : findChildren<QDockWidget*>())
+    connect(d, &QDockWidget::dockLocationChanged, this, [this] { userArranged_ = true; });
+}
+
+bool MainWindow::event(QEvent* e) {
+  // A press on the window itself is on a dock separator: the user sizes the docks now.
+  if (e->type() == QEvent::MouseButtonPress) userArranged_ = true;
+  return QMainWindow::event(e);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  if (!layoutRestored_ && !userArranged_) applyDefaultDockSizes();
+}
+
+void MainWindow::applyDefaultDockSizes() {
+  // The planning column about a third of the width, the messages a ninth of the height, the
+  // results a third of it: at 1280x800 the map keeps 840x390 px, at 1920x1080 1300x600.
+  auto* planning = findChild<QDockWidget*>(QStringLiteral("missionDock"));
+  auto* results = findChild<QDockWidget*>(QStringLiteral("plotsDock"));
+  if (!planning || !results) return;
+  const int w = width(), h = height();
+  resizeDocks({planning}, {std::clamp(w * 34 / 100, 360, 620)}, Qt::Horizontal);
+  resizeDocks({planning, messagesDock_}, {h, std::clamp(h / 9, 70, 140)}, Qt::Vertical);
+  resizeDocks({results}, {std::clamp(h * 35 / 100, 200, 480)}, Qt::Vertical);
 }
 
 MainWindow::~MainWindow() = default;
@@ -128,7 +170,7 @@ void MainWindow::createActions() {
   connect(saveAct_, &QAction::triggered, this, &MainWindow::save);
 
   saveAsAct_ = new QAction(tr("Save &As…"), this);
-  saveAsAct_->setShortcut(QKeySequence::SaveAs);
+  saveAsAct_->setShortcuts(withKeys(QKeySequence::SaveAs, {Qt::CTRL | Qt::SHIFT | Qt::Key_S}));
   saveAsAct_->setStatusTip(tr("Save the mission under a new name"));
   connect(saveAsAct_, &QAction::triggered, this, &MainWindow::saveAs);
 
@@ -140,7 +182,8 @@ void MainWindow::createActions() {
   undoAct_ = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
   undoAct_->setShortcut(QKeySequence::Undo);
   redoAct_ = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redoAct_->setShortcut(QKeySequence::Redo);
+  // The platform's keys (X11's scheme has only Ctrl+Shift+Z) and Ctrl+Y, which users expect too.
+  redoAct_->setShortcuts(withKeys(QKeySequence::Redo, {Qt::CTRL | Qt::Key_Y, Qt::CTRL | Qt::SHIFT | Qt::Key_Z}));
 
   aboutAct_ = new QAction(tr("&About Vizir"), this);
   aboutAct_->setMenuRole(QAction::AboutRole);
@@ -210,17 +253,17 @@ void MainWindow::createDocks() {
   auto* plotsDock = new QDockWidget(tr("Plots"), this);
   plotsDock->setObjectName(QStringLiteral("plotsDock"));
   plotsDock->setWidget(plots_);
-  addDockWidget(Qt::RightDockWidgetArea, plotsDock);
+  addDockWidget(Qt::BottomDockWidgetArea, plotsDock);
   imv_ = new ImvView(this);
   auto* imvDock = new QDockWidget(tr("Image motion"), this);
   imvDock->setObjectName(QStringLiteral("imvDock"));
   imvDock->setWidget(imv_);
-  addDockWidget(Qt::RightDockWidgetArea, imvDock);
+  addDockWidget(Qt::BottomDockWidgetArea, imvDock);
   auto* imvMaps = new ImvMapsView(this);
   auto* imvMapsDock = new QDockWidget(tr("IMV maps"), this);
   imvMapsDock->setObjectName(QStringLiteral("imvMapsDock"));
   imvMapsDock->setWidget(imvMaps);
-  addDockWidget(Qt::RightDockWidgetArea, imvMapsDock);
+  addDockWidget(Qt::BottomDockWidgetArea, imvMapsDock);
   connect(compute_, &ComputeController::resultChanged, imvMaps, &ImvMapsView::setResult);
   connect(time_, &TimeSource::timeChanged, imvMaps, &ImvMapsView::setTime);
   connect(mapModel_, &MapModel::selectionChanged, plots_,
@@ -242,27 +285,28 @@ void MainWindow::createDocks() {
   messages_->setPlaceholderText(tr("Files opened and saved, errors and autosaves appear here."));
   messagesDock_->setWidget(messages_);
   addDockWidget(Qt::RightDockWidgetArea, messagesDock_);
-  // One tab group beside the map, so the window still fits 800x600 (the screenshot size of the
-  // tests) and the map keeps its height; the docks can be rearranged (the layout is saved).
+  splitDockWidget(summaryDock, messagesDock_, Qt::Vertical);
+  // Two tab groups, so every tab's title reads in full at 1280x800: planning (the mission, the
+  // selected route, the parameters) in a column on the right, over the messages; results (plots,
+  // image motion, IMV maps, then the 3D view and telemetry) under the map, as wide as it. The
+  // docks can be rearranged (the layout is saved); sizes follow the window (applyDefaultDockSizes).
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
   tabifyDockWidget(summaryDock, routeDock);
   tabifyDockWidget(routeDock, formsDock);
-  tabifyDockWidget(formsDock, plotsDock);
   tabifyDockWidget(plotsDock, imvDock);
   tabifyDockWidget(imvDock, imvMapsDock);
   summaryDock->raise();
-  resizeDocks({summaryDock, messagesDock_}, {400, 90}, Qt::Vertical);
-  resizeDocks({summaryDock}, {470}, Qt::Horizontal);
+  plotsDock->raise();
 
-  QAction* t = messagesDock_->toggleViewAction();
-  t->setShortcut(QKeySequence(Qt::ALT | Qt::Key_0));
-  viewMenu_->addAction(t);
-  viewMenu_->addAction(summaryDock->toggleViewAction());
-  viewMenu_->addAction(routeDock->toggleViewAction());
-  viewMenu_->addAction(formsDock->toggleViewAction());
+  viewMenu_->addAction(showDockAction(messagesDock_, QKeySequence(Qt::ALT | Qt::Key_0)));
+  viewMenu_->addAction(showDockAction(summaryDock));
+  viewMenu_->addAction(showDockAction(routeDock));
+  viewMenu_->addAction(showDockAction(formsDock));
   viewMenu_->addAction(timeBar->toggleViewAction());
-  viewMenu_->addAction(plotsDock->toggleViewAction());
-  viewMenu_->addAction(imvDock->toggleViewAction());
-  viewMenu_->addAction(imvMapsDock->toggleViewAction());
+  viewMenu_->addAction(showDockAction(plotsDock));
+  viewMenu_->addAction(showDockAction(imvDock));
+  viewMenu_->addAction(showDockAction(imvMapsDock));
   viewMenu_->addSeparator();
   viewMenu_->addAction(fileToolBar_->toggleViewAction());
   viewMenu_->addAction(routeToolBar_->toggleViewAction());
@@ -289,7 +333,18 @@ void MainWindow::createStatusBar() {
   cancelButton_->setIcon(style()->standardIcon(QStyle::SP_BrowserStop));
   cancelButton_->setToolTip(tr("Cancel the computation"));
   cancelButton_->hide();
+  // While a drawing tool is active, what a click does and the keys, in place of the file name.
+  hintLabel_ = new QLabel(this);
+  hintLabel_->setObjectName(QStringLiteral("drawHint"));
+  hintLabel_->hide();
+  connect(editor_, &MapRouteEditor::hintChanged, this, [this] {
+    const QString hint = editor_->hint();
+    hintLabel_->setText(hint);
+    hintLabel_->setVisible(!hint.isEmpty());
+    fileLabel_->setVisible(hint.isEmpty());
+  });
   statusBar()->addWidget(fileLabel_, 1);
+  statusBar()->addWidget(hintLabel_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancelButton_);
   statusBar()->addPermanentWidget(cursorLabel_);
@@ -336,6 +391,7 @@ bool MainWindow::maybeSave() {
 void MainWindow::newMission() {
   if (!maybeSave()) return;
   doc_->newMission();
+  map_->fitToRoutes();
   log(tr("New mission"));
 }
 
@@ -363,6 +419,7 @@ bool MainWindow::openFile(const QString& path) {
                            {QString::fromStdString(e.what())});
     return false;
   }
+  map_->fitToRoutes();
   recent_->add(doc_->path());
   rebuildRecentMenu();
   log(tr("Opened %1").arg(doc_->path()));
@@ -385,6 +442,7 @@ bool MainWindow::offerRecovery() {
     prompts_->reportErrors(this, tr("The autosaved copy cannot be read."), {QString::fromStdString(e.what())});
     return false;
   }
+  map_->fitToRoutes();
   log(tr("Recovered the autosaved copy %1").arg(*rec));
   return true;
 }
@@ -476,12 +534,14 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
-void MainWindow::restoreLayout() {
+bool MainWindow::restoreLayout() {
+  // The geometry only with a state of this layout version: an older layout's window size goes.
   QSettings s;
+  const QByteArray state = s.value(kStateKey).toByteArray();
+  if (state.isEmpty() || !restoreState(state, kLayoutVersion)) return false;
   const QByteArray geo = s.value(kGeometryKey).toByteArray();
   if (!geo.isEmpty()) restoreGeometry(geo);
-  const QByteArray state = s.value(kStateKey).toByteArray();
-  if (!state.isEmpty()) restoreState(state, kLayoutVersion);
+  return true;
 }
 
 void MainWindow::saveLayout() {
@@ -498,29 +558,45 @@ void MainWindow::createRouteTools() {
   routeToolBar_->setObjectName(QStringLiteral("routeToolBar"));
   auto* group = new QActionGroup(this);
   group->setExclusive(true);
+  // Single-letter shortcuts act only while the map has the focus (as Delete does), so they never
+  // fire while a text field, table or list elsewhere takes the keys; picking a tool gives the map
+  // the focus, so Enter, Esc and Backspace go to the drawing at once.
   auto addTool = [&](const QString& text, const QString& tip, std::optional<RouteKind> kind,
                      const QKeySequence& key) {
     QAction* a = group->addAction(text);
+    a->setObjectName(QStringLiteral("tool") + text);
     a->setCheckable(true);
     a->setStatusTip(tip);
+    a->setToolTip(QStringLiteral("<b>%1</b> (%2)<br>%3").arg(text, key.toString(QKeySequence::NativeText), tip));
     a->setShortcut(key);
+    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     a->setData(kind ? static_cast<int>(*kind) : -1);
-    connect(a, &QAction::triggered, this, [this, kind] { editor_->setDrawKind(kind); });
+    connect(a, &QAction::triggered, this, [this, kind] {
+      editor_->setDrawKind(kind);
+      map_->setFocus(Qt::ShortcutFocusReason);
+    });
     menu->addAction(a);
     routeToolBar_->addAction(a);
+    map_->addAction(a);
     drawActs_ << a;
   };
-  addTool(tr("Select"), tr("Select, drag and delete route points"), std::nullopt,
-          QKeySequence(Qt::Key_S));
-  addTool(tr("Track"), tr("Click the map: a track route at the current time"), RouteKind::Track,
-          QKeySequence(Qt::Key_T));
-  addTool(tr("Orthodromic"), tr("Click the map to add the route's points; Enter ends it"),
+  addTool(tr("Select"), tr("Click a route's point to select it, drag it to move it, Delete removes "
+                           "it; drag empty ground to pan, the wheel zooms"),
+          std::nullopt, QKeySequence(Qt::Key_S));
+  addTool(tr("Track"), tr("Click the map: a 60 s track route at the timeline's time (the "
+                          "satellite's own pass, no points)"),
+          RouteKind::Track, QKeySequence(Qt::Key_T));
+  addTool(tr("Orthodromic"), tr("Draw a great-circle route: click its points; Enter or a "
+                                "double-click finishes, Esc cancels"),
           RouteKind::Orthodromic, QKeySequence(Qt::Key_O));
-  addTool(tr("Curve"), tr("Click the map to add the curve's points; Enter ends it"),
+  addTool(tr("Curve"), tr("Draw a curved route (a spline through the points you click); Enter or "
+                          "a double-click finishes, Esc cancels"),
           RouteKind::Curve, QKeySequence(Qt::Key_C));
-  addTool(tr("Area"), tr("Click the map to add the polygon's corners; Enter ends it"),
+  addTool(tr("Area"), tr("Draw an area to image in strips: click its corners; Enter or a "
+                         "double-click finishes, Esc cancels"),
           RouteKind::Area, QKeySequence(Qt::Key_A));
-  addTool(tr("Stereo"), tr("Click the map: a stereo pair of the clicked target"),
+  addTool(tr("Stereo"), tr("Click a target: a stereo pair, two looks at it, before and after "
+                           "the closest approach"),
           RouteKind::Stereo, QKeySequence(Qt::Key_P));
   drawActs_.first()->setChecked(true);
   connect(editor_, &MapRouteEditor::drawKindChanged, this, [this](std::optional<RouteKind> k) {

@@ -1,9 +1,12 @@
 // The application window: File (New, Open, Open Recent, Save, Save As, GeoJSON import/export,
 // Quit), Edit (undo, redo), Routes (draw tools), Compute, View (docks and tool bars), Help; the
-// map in the centre; docks for the mission summary, the selected route, the parameter forms, the plots, the IMV
-// heatmap, the timeline and the messages; a status bar with the file, the computation's progress and a cancel button, the
-// cursor's lat/lon and the mission time. Owns the document, its Autosaver, the computation
-// controller and the one TimeSource every view follows.
+// map in the centre; on the right the planning docks (mission summary, selected route, parameter
+// forms) over the messages, under the map the results (plots, image motion, IMV maps, 3D view,
+// telemetry), the timeline along the bottom; a status bar with the file (or, while a drawing
+// tool is active, what a click and the keys do), the computation's progress and a cancel button,
+// the cursor's lat/lon and the mission time. The first window fills the screen; later ones
+// restore the saved layout. Owns the document, its Autosaver, the computation controller and the
+// one TimeSource every view follows.
 #pragma once
 
 #include <QMainWindow>
@@ -66,6 +69,8 @@ class MainWindow : public QMainWindow {
   RecentFiles* recentFiles() const { return recent_.get(); }
   Autosaver* autosaver() const { return autosaver_; }
   QMenu* recentMenu() const { return recentMenu_; }
+  QAction* redoAction() const { return redoAct_; }
+  QAction* saveAsAction() const { return saveAsAct_; }
   MapWidget* mapWidget() const { return map_; }
   MapModel* mapModel() const { return mapModel_; }
   MapRouteEditor* routeEditor() const { return editor_; }
@@ -107,6 +112,8 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  bool event(QEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
   void createActions();
@@ -122,10 +129,15 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void updateFileLabel();
   void log(const QString& line);
-  void restoreLayout();
+  /// True when a saved layout of this version was applied.
+  bool restoreLayout();
   void saveLayout();
+  /// The default docks' sizes for the window's size (until the user arranges them).
+  void applyDefaultDockSizes();
 
   MainWindowOptions options_;
+  bool layoutRestored_ = false;
+  bool userArranged_ = false;
   std::unique_ptr<UserPrompts> prompts_;
   MissionDocument* doc_;
   Autosaver* autosaver_ = nullptr;
@@ -139,6 +151,7 @@ class MainWindow : public QMainWindow {
   TelemetryFeature* telemetry_ = nullptr;
   View3DFeature* view3d_ = nullptr;
   QLabel* fileLabel_ = nullptr;
+  QLabel* hintLabel_ = nullptr;
   QLabel* cursorLabel_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   std::optional<double> missionTime_;

@@ -16,6 +16,7 @@
 #include "ui/document/route_points.hpp"
 #include "ui/map/map_model.hpp"
 #include "ui/map/map_view.hpp"
+#include "ui/util/mission_names.hpp"
 
 namespace vizir::ui {
 namespace {
@@ -32,17 +33,71 @@ MapRouteEditor::MapRouteEditor(MissionDocument* doc, MapModel* model, QObject* p
   // Undo/redo or loading may remove the route being drawn.
   connect(doc_, &MissionDocument::missionChanged, this, [this] {
     if (drawing_ >= static_cast<int>(doc_->mission().routes.size())) drawing_ = -1;
+    if (drawKind_) emit hintChanged();  // the count of points
   });
 }
 
 void MapRouteEditor::setDrawKind(std::optional<RouteKind> kind) {
-  drawing_ = -1;
+  setDrawing(-1);
   if (kind == drawKind_) return;
   drawKind_ = kind;
   emit drawKindChanged(kind);
+  emit hintChanged();
 }
 
-void MapRouteEditor::finishDrawing() { drawing_ = -1; }
+void MapRouteEditor::setDrawing(int route) {
+  if (route == drawing_) return;
+  drawing_ = route;
+  emit hintChanged();
+}
+
+void MapRouteEditor::finishDrawing() { setDrawing(-1); }
+
+void MapRouteEditor::cancelDrawing() {
+  if (drawing_ >= 0) deleteRoute(drawing_);
+}
+
+void MapRouteEditor::removeLastPoint() {
+  if (drawing_ < 0) return;
+  const int n = static_cast<int>(routePoints(doc_->mission().routes[drawing_]).size());
+  if (n <= 1) {
+    cancelDrawing();
+    return;
+  }
+  doc_->undoStack()->push(new RemoveRoutePointCommand(doc_, drawing_, n - 1));
+  model_->select(drawing_, n - 2);
+}
+
+std::string MapRouteEditor::newRouteName(const Mission& m) {
+  for (std::size_t n = m.routes.size() + 1;; ++n) {
+    const std::string name = "Route " + std::to_string(n);
+    bool used = false;
+    for (const RouteSpec& r : m.routes) used = used || r.name == name;
+    if (!used) return name;
+  }
+}
+
+QString MapRouteEditor::hint() const {
+  if (!drawKind_) return {};
+  const QString esc = tr("Esc: back to Select");
+  switch (*drawKind_) {
+    case RouteKind::Track:
+      return tr("Track: click the map to add a %1 s track route at the timeline's time · %2")
+          .arg(kNewTrackDuration_s).arg(esc);
+    case RouteKind::Stereo:
+      return tr("Stereo: click a target to add a stereo pair of it · %1").arg(esc);
+    default: break;
+  }
+  const QString kind = routeKindName(*drawKind_);
+  if (drawing_ < 0)
+    return tr("%1: click the map to start a route (at least %2 points) · %3")
+        .arg(kind).arg(minimumPoints(*drawKind_)).arg(esc);
+  const RouteSpec& r = doc_->mission().routes[drawing_];
+  const int n = static_cast<int>(routePoints(r).size());
+  return tr("%1 (%2, %3 of at least %4 points): click to add a point · Enter or double-click "
+            "finishes · Backspace removes the last point · Esc cancels the route")
+      .arg(r.name.empty() ? tr("route %1").arg(drawing_) : QString::fromStdString(r.name), kind).arg(n).arg(minimumPoints(*drawKind_));
+}
 
 std::optional<std::pair<int, int>> MapRouteEditor::pick(const MapView& v, const QPointF& p) const {
   std::optional<std::pair<int, int>> best;
@@ -72,6 +127,7 @@ void MapRouteEditor::addPoint(const LatLonDeg& p) {
   }
   RouteSpec r;
   r.kind = kind;
+  r.name = newRouteName(doc_->mission());
   r.law = defaultLaw(kind);
   // At the current time, snapped into the nearest window when the first point is seen
   // (route_visibility.hpp); a track route has no point to see.
@@ -82,7 +138,7 @@ void MapRouteEditor::addPoint(const LatLonDeg& p) {
   auto* cmd = new AddRouteCommand(doc_, r);
   const int k = cmd->index();
   doc_->undoStack()->push(cmd);
-  drawing_ = takesPoints(kind) ? k : -1;
+  setDrawing(takesPoints(kind) ? k : -1);
   model_->select(k, kind == RouteKind::Track ? -1 : 0);
 }
 
@@ -136,8 +192,13 @@ bool MapRouteEditor::mouseDoubleClick(const MapView&, QMouseEvent* e) {
 
 bool MapRouteEditor::key(QKeyEvent* e) {
   switch (e->key()) {
-    case Qt::Key_Delete:
     case Qt::Key_Backspace:
+      if (drawing_ >= 0) {
+        removeLastPoint();
+        return true;
+      }
+      [[fallthrough]];
+    case Qt::Key_Delete:
       deleteSelection();
       return true;
     case Qt::Key_Return:
@@ -146,7 +207,7 @@ bool MapRouteEditor::key(QKeyEvent* e) {
       return true;
     case Qt::Key_Escape:
       if (drawing_ >= 0)
-        finishDrawing();
+        cancelDrawing();
       else
         setDrawKind(std::nullopt);
       return true;
@@ -168,7 +229,8 @@ void MapRouteEditor::deleteSelection() {
 }
 
 void MapRouteEditor::deleteRoute(int route) {
-  if (route == drawing_) drawing_ = -1;
+  if (route == drawing_) setDrawing(-1);
+  else if (route < drawing_) setDrawing(drawing_ - 1);
   model_->select(-1);
   doc_->undoStack()->push(new RemoveRouteCommand(doc_, route));
 }
@@ -184,7 +246,11 @@ void MapRouteEditor::contextMenu(const MapView& v, QContextMenuEvent* e, QWidget
                      [this, hit] { doc_->undoStack()->push(new RemoveRoutePointCommand(doc_, hit->first, hit->second)); model_->select(hit->first); });
     menu.addAction(tr("Delete route %1").arg(hit->first), [this, hit] { deleteRoute(hit->first); });
   }
-  if (drawing_ >= 0) menu.addAction(tr("Finish route"), [this] { finishDrawing(); });
+  if (drawing_ >= 0) {
+    menu.addAction(tr("Finish route"), [this] { finishDrawing(); });
+    menu.addAction(tr("Remove last point"), [this] { removeLastPoint(); });
+    menu.addAction(tr("Cancel route"), [this] { cancelDrawing(); });
+  }
   if (drawKind_) menu.addAction(tr("Stop drawing"), [this] { setDrawKind(std::nullopt); });
   if (menu.isEmpty()) return;
   menu.exec(e->globalPos());

@@ -1,7 +1,9 @@
 // Route editing on the map, as undoable commands on the document: in draw mode a click starts a
 // route of the chosen kind at the current time, snapped into the nearest window in which the
-// satellite sees the first point (MapModel::snapStart; track routes need no point) and further clicks
-// add points to it until Enter, Escape or a double click; in select mode a click selects a point,
+// satellite sees the first point (MapModel::snapStart; track routes need no point), named
+// "Route N", and further clicks add points to it until Enter or a double click finishes it;
+// Backspace removes its last point, Escape cancels it (one undoable removal; Escape again leaves
+// the tool). hint() says all this for the status bar. In select mode a click selects a point,
 // a drag moves it (one command on release), Delete removes the selected point (or a track or
 // stereo route, which have no removable point), and a context menu offers the same.
 #pragma once
@@ -39,6 +41,15 @@ class MapRouteEditor : public QObject {
   /// The route that clicks extend, -1 when none.
   int drawingRoute() const { return drawing_; }
   void finishDrawing();
+  /// Removes the route being drawn (an undoable command); nothing when none is.
+  void cancelDrawing();
+  /// Removes the last point of the route being drawn (the route itself with its only point).
+  void removeLastPoint();
+  /// What the active tool does with a click and which keys finish, cancel or take back a point
+  /// (for the status bar); empty in select mode.
+  QString hint() const;
+  /// "Route N": N the smallest number from the route count + 1 that no route's name uses.
+  static std::string newRouteName(const Mission& m);
 
   /// (route, point) of the route point nearest `p` within the pick radius.
   std::optional<std::pair<int, int>> pick(const MapView& v, const QPointF& p) const;
@@ -56,9 +67,12 @@ class MapRouteEditor : public QObject {
 
  signals:
   void drawKindChanged(std::optional<vizir::RouteKind> kind);
+  /// hint() may have changed (tool, route being drawn, its points).
+  void hintChanged();
 
  private:
   void addPoint(const LatLonDeg& p);
+  void setDrawing(int route);
 
   MissionDocument* doc_;
   MapModel* model_;

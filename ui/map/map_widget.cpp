@@ -23,7 +23,7 @@ MapWidget::MapWidget(MapModel* model, MapRouteEditor* editor, QWidget* parent)
   setAttribute(Qt::WA_OpaquePaintEvent);
   setMinimumSize(200, 100);
   connect(model_, &MapModel::changed, this, [this] {
-    if (!userMoved_) fit();
+    if (!touched_) fit();
     update();
   });
   connect(editor_, &MapRouteEditor::drawKindChanged, this, [this](std::optional<RouteKind> k) {
@@ -38,11 +38,17 @@ void MapWidget::paintEvent(QPaintEvent*) {
 
 void MapWidget::resizeEvent(QResizeEvent*) {
   view_.setSize(size());
-  if (!userMoved_) fit();
+  if (!touched_) fit();
+}
+
+void MapWidget::fitToRoutes() {
+  touched_ = false;
+  fit();
+  update();
 }
 
 void MapWidget::fit() {
-  // Until the user zooms or pans: pole to pole, centred on the routes (their points' mean
+  // Until the user touches the map: pole to pole, centred on the routes (their points' mean
   // longitude on the circle), else on the Greenwich meridian.
   double sx = 0.0, sy = 0.0;
   for (size_t k = 0; k < model_->mission().routes.size(); ++k)
@@ -56,13 +62,14 @@ void MapWidget::fit() {
 void MapWidget::wheelEvent(QWheelEvent* e) {
   const double steps = e->angleDelta().y() / 120.0;
   view_.zoomAt(e->position(), std::pow(0.8, steps));
-  userMoved_ = true;
+  touched_ = true;
   update();
   e->accept();
 }
 
 void MapWidget::mousePressEvent(QMouseEvent* e) {
   setFocus(Qt::MouseFocusReason);
+  touched_ = true;  // a click draws, selects or pans: from now on the map holds still
   if (e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && !editor_->mousePress(view_, e))) {
     panning_ = true;
     lastPos_ = e->position();
@@ -78,7 +85,6 @@ void MapWidget::mouseMoveEvent(QMouseEvent* e) {
     emit cursorLeft();
   if (panning_) {
     view_.panBy(e->position() - lastPos_);
-    userMoved_ = true;
     lastPos_ = e->position();
     update();
     return;

@@ -1,6 +1,8 @@
 // The interactive map: paints the MapModel with paintMap, zooms with the wheel about the cursor,
 // pans by dragging empty ground (or with the middle button), reports the cursor's lat/lon and
-// hands clicks, drags and keys to the MapRouteEditor.
+// hands clicks, drags and keys to the MapRouteEditor. Until the user touches the map (a press,
+// the wheel) it fits the world centred on the routes; after that it never moves by itself, so
+// a click lands where it was aimed however the routes change (fitToRoutes: a new mission).
 #pragma once
 
 #include <QWidget>
@@ -23,6 +25,11 @@ class MapWidget : public QWidget {
   MapModel* model() const { return model_; }
   MapRouteEditor* editor() const { return editor_; }
   QSize sizeHint() const override { return {720, 360}; }
+  /// Fits the world centred on the routes and follows them again until the next touch (called
+  /// when another mission is opened or a new one started).
+  void fitToRoutes();
+  /// The user has pressed on, dragged or zoomed the map: it stays where it is.
+  bool touched() const { return touched_; }
 
  signals:
   void cursorMoved(double lat_deg, double lon_deg);
@@ -46,7 +53,7 @@ class MapWidget : public QWidget {
   MapModel* model_;
   MapRouteEditor* editor_;
   MapView view_;
-  bool userMoved_ = false;
+  bool touched_ = false;
   bool panning_ = false;
   QPointF lastPos_;
 };

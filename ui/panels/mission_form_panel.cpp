@@ -12,6 +12,7 @@
 #include "core/mission/mission_json.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/document/replace_mission_command.hpp"
+#include "ui/util/field_problems.hpp"
 
 namespace vizir::ui {
 namespace {
@@ -116,11 +117,18 @@ MissionFormPanel::MissionFormPanel(MissionDocument* doc, QWidget* parent)
     col->addWidget(box);
   }
   col->addStretch(1);
-  for (const Field& f : fields_)
+  for (const Field& f : fields_) {
     connect(f.box, &QDoubleSpinBox::valueChanged, this, [this, path = f.path] {
       for (const Field& g : fields_)
         if (g.path == path) commit(g);
     });
+    // Flagged at the field while it is typed, with what the value would get from the validator.
+    checkWhileTyping(f.box, [this, f](double v) {
+      Mission m = doc_->mission();
+      f.set(m, v);
+      return problemsAt(validateMission(m, "mission"), f.path);
+    });
+  }
   auto* scroll = new QScrollArea(this);
   scroll->setWidget(inner);
   scroll->setWidgetResizable(true);

@@ -2,7 +2,7 @@
 // controller, units on every field. Each change is one undoable command (ReplaceMissionCommand
 // named after the field); the validator's messages for each section (the same text as
 // `vizir-cli check`) are shown under it. Values outside the rules are accepted and flagged, so
-// the user sees why.
+// the user sees why: at the field itself as it is typed (red frame, the message as its tip).
 #pragma once
 
 #include <QWidget>

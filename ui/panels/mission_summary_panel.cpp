@@ -7,6 +7,7 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 
+#include "ui/document/commands/edit_route_command.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/panels/mission_parameters_tree.hpp"
 #include "ui/panels/route_table.hpp"
@@ -15,6 +16,8 @@
 namespace vizir::ui {
 
 namespace {
+
+constexpr int kMinRouteRows = 8;
 
 QLabel* heading(const QString& text, double scale, QWidget* parent) {
   auto* l = new QLabel(text, parent);
@@ -66,6 +69,13 @@ MissionSummaryPanel::MissionSummaryPanel(MissionDocument* doc, QWidget* parent)
   layout->addWidget(splitter_, 1);
   connect(splitter_, &QSplitter::splitterMoved, this, [this] { userSized_ = true; });
 
+  connect(routes_, &RouteTable::renamed, this, [this](int route, const QString& name) {
+    if (route < 0 || route >= static_cast<int>(doc_->mission().routes.size())) return;
+    RouteSpec r = doc_->mission().routes[route];
+    if (r.name == name.toStdString()) return;
+    r.name = name.toStdString();
+    doc_->undoStack()->push(new EditRouteCommand(doc_, route, r));
+  });
   connect(doc_, &MissionDocument::missionChanged, this, &MissionSummaryPanel::refresh);
   connect(doc_, &MissionDocument::pathChanged, this, &MissionSummaryPanel::refresh);
   refresh();
@@ -86,13 +96,14 @@ void MissionSummaryPanel::refresh() {
 }
 
 void MissionSummaryPanel::fitRoutes() {
-  // The routes get the room their rows need (at least 3, at most 40 % of the panel).
+  // The routes get the room their rows need and one more for the next route drawn, at least
+  // 8 (a day's plan grows), at most 60 % of the panel; the parameters tree the rest.
   const int total = std::max(
       200, height() - title_->sizeHint().height() - subtitle_->sizeHint().height() - 20);
   const std::size_t n = doc_->mission().routes.size();
   const int label = routesLabel_->sizeHint().height() + 8;
-  const int want = std::min(label + routes_->heightForRows(std::max<int>(3, int(n))),
-                            total * 2 / 5);
+  const int want = std::min(label + routes_->heightForRows(std::max<int>(kMinRouteRows, int(n) + 1)),
+                            total * 3 / 5);
   splitter_->setSizes({want, std::max(total - want, 100)});
 }
 

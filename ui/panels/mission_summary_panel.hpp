@@ -1,5 +1,6 @@
-// Read-only overview of the loaded mission: a title, the routes table and, below it, the tree of
-// every other parameter with units. Rebuilt from MissionDocument::mission() on missionChanged.
+// Overview of the loaded mission (read-only but for the routes' names, edited in the table): a
+// title, the routes table and, below it, the tree of every other parameter with units.
+// Rebuilt from MissionDocument::mission() on missionChanged.
 #pragma once
 
 #include <QWidget>

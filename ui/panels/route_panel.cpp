@@ -8,12 +8,14 @@
 #include <QLineEdit>
 #include <QRegularExpression>
 #include <QVBoxLayout>
+#include <tuple>
 
 #include "core/mission/mission_json.hpp"
 #include "core/mission/mission_names.hpp"
 #include "ui/document/commands/edit_route_command.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/document/route_points.hpp"
+#include "ui/util/field_problems.hpp"
 
 namespace vizir::ui {
 namespace {
@@ -74,6 +76,29 @@ RoutePanel::RoutePanel(MissionDocument* doc, QWidget* parent)
   connect(law_, &QComboBox::currentIndexChanged, this, &RoutePanel::commit);
   connect(array_, &QComboBox::currentIndexChanged, this, &RoutePanel::commit);
   connect(doc_, &MissionDocument::missionChanged, this, &RoutePanel::refresh);
+  // Flagged at the field while it is typed: the validator's messages for the value as typed.
+  using Set = void (*)(RouteSpec&, double);
+  const std::tuple<QDoubleSpinBox*, const char*, Set> checked[] = {
+      {start_, "start_s", [](RouteSpec& r, double v) { r.start_s = v; }},
+      {duration_, "duration_s", [](RouteSpec& r, double v) { r.duration_s = v; }},
+      {roll_, "start_roll_deg", [](RouteSpec& r, double v) { r.start_roll_deg = v; }},
+      {pitch_, "start_pitch_deg", [](RouteSpec& r, double v) { r.start_pitch_deg = v; }}};
+  for (const auto& [box, key, set] : checked)
+    checkWhileTyping(box, [this, key = QString::fromLatin1(key), set = set](double v) {
+      if (route_ < 0 || route_ >= static_cast<int>(doc_->mission().routes.size())) return QStringList();
+      Mission m = doc_->mission();
+      set(m.routes[route_], v);
+      const std::vector<std::string> msgs = validateMission(m, "mission");
+      QStringList lines = problemsAt(msgs, QStringLiteral("/routes/%1/%2").arg(route_).arg(key));
+      // An order or overlap message sits at the other route's start and names this one.
+      const QRegularExpression names(QStringLiteral("(/routes/%1\\b)|(\\broute %1\\b)").arg(route_));
+      if (key == QLatin1String("start_s"))
+        for (const QString& l : problemsAt(msgs, QStringLiteral("/routes")))
+          if (l.contains(QLatin1String("/start_s: ")) && !lines.contains(l) &&
+              names.match(l.section(QLatin1String("/start_s: "), 1)).hasMatch())
+            lines << l;
+      return lines;
+    });
   refresh();
 }
 
@@ -100,7 +125,8 @@ void RoutePanel::refresh() {
   }
   const RouteSpec& r = m.routes[route_];
   filling_ = true;
-  title_->setText(tr("<b>Route %1</b>: %2, %3 points")
+  title_->setText(tr("<b>%1</b> (route %2): %3, %4 points")
+                      .arg(r.name.empty() ? tr("Route %1").arg(route_) : QString::fromStdString(r.name).toHtmlEscaped())
                       .arg(route_)
                       .arg(QString::fromLatin1(toString(r.kind)))
                       .arg(routePoints(r).size()));

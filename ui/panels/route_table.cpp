@@ -1,6 +1,8 @@
 #include "ui/panels/route_table.hpp"
 
+#include <QAction>
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QStringList>
 
 #include "ui/util/display_format.hpp"
@@ -21,6 +23,20 @@ RouteTable::RouteTable(QWidget* parent) : QTreeWidget(parent) {
   header()->setStretchLastSection(true);
   headerItem()->setTextAlignment(kStart, Qt::AlignRight | Qt::AlignVCenter);
   headerItem()->setTextAlignment(kDuration, Qt::AlignRight | Qt::AlignVCenter);
+  // Only the name is editable: by a double-click on it or F2 on the row.
+  connect(this, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* it, int column) {
+    if (column == kName) editItem(it, kName);
+  });
+  auto* rename = new QAction(tr("Rename Route"), this);
+  rename->setShortcut(QKeySequence(Qt::Key_F2));
+  rename->setShortcutContext(Qt::WidgetShortcut);
+  connect(rename, &QAction::triggered, this, [this] {
+    if (QTreeWidgetItem* it = currentItem()) editItem(it, kName);
+  });
+  addAction(rename);
+  connect(this, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* it, int column) {
+    if (!filling_ && column == kName) emit renamed(indexOfTopLevelItem(it), it->text(kName).trimmed());
+  });
 }
 
 QString RouteTable::routeSummary(const RouteSpec& r) {
@@ -56,10 +72,12 @@ QString RouteTable::geometrySummary(const RouteSpec& r) {
 }
 
 void RouteTable::fill(const std::vector<RouteSpec>& routes) {
+  filling_ = true;  // no renamed() for the names set here
   clear();
   for (std::size_t i = 0; i < routes.size(); ++i) {
     const RouteSpec& r = routes[i];
     auto* it = new QTreeWidgetItem(this);
+    it->setFlags(it->flags() | Qt::ItemIsEditable);
     it->setText(kIndex, QString::number(i));
     it->setText(kName, QString::fromStdString(r.name));
     it->setText(kKind, routeKindName(r.kind));
@@ -80,12 +98,15 @@ void RouteTable::fill(const std::vector<RouteSpec>& routes) {
     setColumnWidth(c, columnWidth(c) + 14);
   }
   setCurrentIndex(QModelIndex());
+  filling_ = false;
 }
 
 int RouteTable::heightForRows(int rows) const {
   const int rowH = topLevelItemCount() > 0 ? rowHeight(indexFromItem(topLevelItem(0)))
                                            : fontMetrics().height() + 4;
-  return header()->sizeHint().height() + rows * rowH + 2 * frameWidth() + 2;
+  // The horizontal scroll bar too: the geometry column is often wider than the dock.
+  return header()->sizeHint().height() + rows * rowH + 2 * frameWidth() + 2 +
+         horizontalScrollBar()->sizeHint().height();
 }
 
 }  // namespace vizir::ui

@@ -1,6 +1,6 @@
 // The mission's routes, one row each: index and name, kind, law, start, duration, end, and the
-// geometry in a few words (pointing for a track, points for a path). Read-only for now; it is
-// meant to become the route list that selects routes on the map and in the plots.
+// geometry in a few words (pointing for a track, points for a path). Selecting a row selects
+// the route on the map; the name is edited in place (double-click or F2 on a row: renamed()).
 #pragma once
 
 #include <QTreeWidget>
@@ -17,12 +17,19 @@ class RouteTable : public QTreeWidget {
 
   explicit RouteTable(QWidget* parent = nullptr);
   void fill(const std::vector<RouteSpec>& routes);
-  /// Height that shows the header and `rows` rows without scrolling.
+  /// Height that shows the header, `rows` rows and the horizontal scroll bar.
   int heightForRows(int rows) const;
 
   /// "track · alignment · start 535 s · duration 80 s" (also the rows' tool tip).
   static QString routeSummary(const RouteSpec& r);
   static QString geometrySummary(const RouteSpec& r);
+
+ signals:
+  /// The user typed a new name for route `route` in its row.
+  void renamed(int route, const QString& name);
+
+ private:
+  bool filling_ = false;
 };
 
 }  // namespace vizir::ui

@@ -168,7 +168,7 @@ void Scene3D::update(const SceneState& s, const ViewSettings& view, double aspec
 
   const CameraSetup c = cameraFor(view, s);
   stars_->transform()->setTranslation(km(c.eye_m));
-  camera->lens()->setPerspectiveProjection(float(c.fov_deg), float(aspect),
+  camera->lens()->setPerspectiveProjection(float(c.verticalFov_deg(aspect)), float(aspect),
                                            float(c.near_m / kSceneUnit_m),
                                            float(c.far_m / kSceneUnit_m));
   camera->setPosition(km(c.eye_m));

@@ -75,6 +75,11 @@ CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
   return c;
 }
 
+double CameraSetup::verticalFov_deg(double aspect) const {
+  if (aspect >= 1.0) return fov_deg;
+  return 2.0 * std::atan(std::tan(0.5 * fov_deg * kDeg) / aspect) / kDeg;
+}
+
 std::optional<Eigen::Vector2d> CameraSetup::project(const Eigen::Vector3d& p, int width,
                                                     int height) const {
   const Eigen::Vector3d f = (centre_m - eye_m).normalized();
@@ -83,8 +88,8 @@ std::optional<Eigen::Vector2d> CameraSetup::project(const Eigen::Vector3d& p, in
   const Eigen::Vector3d d = p - eye_m;
   const double depth = d.dot(f);
   if (depth <= 0) return std::nullopt;
-  const double t = std::tan(0.5 * fov_deg * kDeg);
   const double aspect = double(width) / height;
+  const double t = std::tan(0.5 * verticalFov_deg(aspect) * kDeg);
   const double ndc_x = d.dot(right) / depth / (t * aspect), ndc_y = d.dot(u) / depth / t;
   return Eigen::Vector2d(0.5 * (ndc_x + 1.0) * width, 0.5 * (1.0 - ndc_y) * height);
 }

@@ -9,6 +9,7 @@
 #include "core/simulation/plan_reference.hpp"
 #include "core/time/time_scales.hpp"
 #include "ui/document/mission_document.hpp"
+#include "ui/main_window/dock_action.hpp"
 #include "ui/main_window/main_window.hpp"
 #include "ui/telemetry/telemetry_dock.hpp"
 #include "ui/telemetry/telemetry_session.hpp"
@@ -30,8 +31,10 @@ TelemetryFeature::TelemetryFeature(MainWindow* window, QMenu* fileMenu, QAction*
   dock_->setObjectName(QStringLiteral("telemetryDock"));
   dock_->setWidget(widget_);
   window->addDockWidget(Qt::BottomDockWidgetArea, dock_);
+  if (auto* plots = window->findChild<QDockWidget*>(QStringLiteral("plotsDock")))
+    window->tabifyDockWidget(plots, dock_);  // a tab of the results under the map
   dock_->hide();  // shown when a file is loaded
-  viewMenu->addAction(dock_->toggleViewAction());
+  viewMenu->addAction(showDockAction(dock_));
 
   TimeSource* time = window->timeSource();
   connect(time, &TimeSource::timeChanged, this, [this](double t) {
@@ -42,6 +45,10 @@ TelemetryFeature::TelemetryFeature(MainWindow* window, QMenu* fileMenu, QAction*
           [this](const ComputeResultPtr& r) { session_->setResult(r); });
   connect(session_, &TelemetrySession::loaded, this, [this] {
     dock_->show();
+    if (session_->replay().get() != raisedFor_) {  // a new file, not new discrepancies
+      raisedFor_ = session_->replay().get();
+      dock_->raise();
+    }
     updateClock(window_->timeSource()->time_s());
   });
   connect(session_, &TelemetrySession::failed, this, [this](const QString& summary, const QStringList& lines) {

@@ -41,6 +41,7 @@ class TelemetryFeature : public QObject {
   TelemetryDockWidget* widget_;
   QDockWidget* dock_;
   QAction* openAct_;
+  const void* raisedFor_ = nullptr;  ///< the replay the dock was last brought to the front for
 };
 
 }  // namespace vizir::ui

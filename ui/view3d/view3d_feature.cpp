@@ -8,6 +8,7 @@
 #include "core/mission/mission_json.hpp"
 #include "ui/document/commands/set_view_command.hpp"
 #include "ui/document/mission_document.hpp"
+#include "ui/main_window/dock_action.hpp"
 #include "ui/main_window/main_window.hpp"
 #include "ui/render/view_spec.hpp"
 #include "ui/telemetry/telemetry_feature.hpp"
@@ -24,15 +25,13 @@ View3DFeature::View3DFeature(MainWindow* window, QMenu* viewMenu)
   dock_ = new QDockWidget(tr("3D view"), window);
   dock_->setObjectName(QStringLiteral("view3dDock"));
   dock_->setWidget(view_);
-  window->addDockWidget(Qt::RightDockWidgetArea, dock_);
-  // In the tab group beside the map (after "IMV maps"), so the map keeps its size.
+  window->addDockWidget(Qt::BottomDockWidgetArea, dock_);
+  // In the results' tab group under the map (after "IMV maps"), the plots staying in front.
   if (auto* imv = window->findChild<QDockWidget*>(QStringLiteral("imvMapsDock"))) {
     window->tabifyDockWidget(imv, dock_);
-    if (auto* first = window->findChild<QDockWidget*>(QStringLiteral("missionDock"))) first->raise();
+    if (auto* first = window->findChild<QDockWidget*>(QStringLiteral("plotsDock"))) first->raise();
   }
-  QAction* toggle = dock_->toggleViewAction();
-  toggle->setShortcut(QKeySequence(Qt::ALT | Qt::Key_3));
-  viewMenu->addAction(toggle);
+  viewMenu->addAction(showDockAction(dock_, QKeySequence(Qt::ALT | Qt::Key_3)));
 
   connect(window->timeSource(), &TimeSource::timeChanged, view_, &SceneView::setTime);
   connect(window->computation(), &ComputeController::resultChanged, view_, &SceneView::setResult);

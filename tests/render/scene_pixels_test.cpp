@@ -114,6 +114,50 @@ TEST(RenderPhysics, SubSolarPointIsLitAndItsAntipodeDark) {
   }
 }
 
+TEST(RenderFraming, TheWholeEarthFitsAPortraitFrame) {
+  // The field of view spans the narrower side: in a portrait frame (a narrow dock) the Earth,
+  // 33.8 deg across from 2.2e7 m, fits the 40 deg field sideways too, and is as wide as
+  // project() says. With the field vertical it would overflow both sides (23 deg wide).
+  const JulianDate2 epoch = *utcToJulianDate(*parseUtcIso8601("2026-06-21T12:00:00Z"));
+  SceneState s;
+  s.R_eci_from_ecef = EarthRotation(MissionClock(epoch)).R_eci_from_ecef(0.0);
+  ViewSettings v;
+  v.kind = ViewKind::Free;
+  v.free_eye_eci_m = Eigen::Vector3d(2.2e7, 0, 0);
+  s.sun_eci = v.free_eye_eci_m.normalized();  // the whole face in daylight
+  s.sat_r_eci_m = -v.free_eye_eci_m;          // the model out of the way, behind the Earth
+  const QSize size(90, 160);
+  const QImage img = renderer(size).render(s, v);
+  const auto ground = [&](int x, int y) {  // ocean or land: not the sky (2, 2, 8), not a grey star
+    const QRgb c = img.pixel(x, y);
+    return std::max(qGreen(c), qBlue(c)) - qRed(c) > 15;
+  };
+  for (int x : {0, size.width() - 1}) {
+    int n = 0;
+    for (int y = 0; y < size.height(); ++y) n += ground(x, y);
+    EXPECT_EQ(n, 0) << "column " << x << ": " << n << " pixels of Earth";
+  }
+  const int mid = size.height() / 2;
+  int first = -1, last = -1;
+  for (int x = 0; x < size.width(); ++x)
+    if (ground(x, mid)) {
+      if (first < 0) first = x;
+      last = x;
+    }
+  // The limb's projection, a tangent from the eye: the Earth's half width on the screen.
+  const double R = Ellipsoid::wgs84().a_m(), d = v.free_eye_eci_m.norm();
+  const double sin_a = R / d, cos_a = std::sqrt(1 - sin_a * sin_a);
+  const Eigen::Vector3d limb = v.free_eye_eci_m + (-cos_a * Eigen::Vector3d::UnitX() + sin_a * Eigen::Vector3d::UnitY()) * d * cos_a;
+  const auto px = cameraFor(v, s).project(limb, size.width(), size.height());
+  ASSERT_TRUE(px);
+  const double half_px = std::abs(px->x() - 0.5 * size.width());
+  std::printf("portrait 90x160: Earth from column %d to %d, projected half width %.1f px\n", first,
+              last, half_px);
+  EXPECT_LT(half_px, 0.5 * size.width() - 2);
+  EXPECT_NEAR(0.5 * (last - first + 1), half_px, 2.0);
+  renderer().resize({160, 90});
+}
+
 TEST(RenderPhysics, FootprintLiesOnTheRouteInTheSensorView) {
   const SceneState s = demo().builder.at(demo().mid());
   ASSERT_FALSE(s.footprints.empty());

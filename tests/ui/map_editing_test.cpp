@@ -174,7 +174,7 @@ class MapEditingTest : public QObject {
     QSignalSpy results(w->computation(), &ComputeController::resultChanged);
     QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 43.5, 8.4));
     QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 47.4, 7.3));
-    QTest::keyClick(map, Qt::Key_Escape);
+    QTest::keyClick(map, Qt::Key_Return);
     // Inserted in start order, between the tracks at 535 s and 900 s.
     const RouteSpec& r = w->document()->mission().routes.at(1);
     QCOMPARE(r.kind, RouteKind::Orthodromic);

@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QLabel>
+#include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -113,6 +114,10 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   connect(doc_, &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });
   updateTitle();
   updateFileLabel();
+  // The window's minimum from the final docks (one computed while they were being added and
+  // tabbed is larger, and would stop a smaller window, e.g. an 800x600 screenshot).
+  layout()->invalidate();
+  layout()->activate();
   resize(1280, 800);
   // The first window fills the screen: its available geometry (a window manager's panels
   // excluded), maximized where there is a window manager to do it.

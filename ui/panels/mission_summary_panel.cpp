@@ -52,6 +52,7 @@ MissionSummaryPanel::MissionSummaryPanel(MissionDocument* doc, QWidget* parent)
   setObjectName(QStringLiteral("missionSummaryPanel"));
   subtitle_->setObjectName(QStringLiteral("missionSubtitle"));
   subtitle_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  subtitle_->setWordWrap(true);  // the long line must not set the dock's minimum width
   QPalette pal = subtitle_->palette();
   pal.setColor(QPalette::WindowText, pal.color(QPalette::PlaceholderText));
   subtitle_->setPalette(pal);

@@ -52,13 +52,18 @@ ImvMapsView::ImvMapsView(QWidget* parent)
   controls->addWidget(grid_);
   controls->addWidget(new QLabel(tr("step"), this));
   controls->addWidget(step_);
-  controls->addWidget(progress_);
   controls->addStretch(1);
+  // The status wraps and the progress bar sits beside it, not in the controls' row: neither
+  // widens the dock's minimum while a map is computed (it shares a tab group under the map).
+  status_->setWordWrap(true);
+  auto* statusRow = new QHBoxLayout;
+  statusRow->addWidget(status_, 1);
+  statusRow->addWidget(progress_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(controls);
   layout->addWidget(canvas_, 1);
-  layout->addWidget(status_);
+  layout->addLayout(statusRow);
   canvas_->setMessage(tr("No computed mission yet"));
 
   debounce_.setSingleShot(true);

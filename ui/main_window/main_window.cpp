@@ -143,7 +143,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
 
 void MainWindow::applyDefaultDockSizes() {
   // The planning column about a third of the width, the messages a ninth of the height, the
-  // results a third of it: at 1280x800 the map keeps 840x390 px, at 1920x1080 1300x600.
+  // results a third of it: at 1280x800 the map keeps 840x350 px, at 1920x1080 1295x575.
   auto* planning = findChild<QDockWidget*>(QStringLiteral("missionDock"));
   auto* results = findChild<QDockWidget*>(QStringLiteral("plotsDock"));
   if (!planning || !results) return;

@@ -54,6 +54,7 @@ class TelemetryFeature : public QObject {
   QProgressBar* progress_;
   QToolButton* cancelButton_;
   QString loading_;  ///< the file last asked for
+  const void* raisedFor_ = nullptr;  ///< the replay the dock was last brought to the front for
 };
 
 }  // namespace vizir::ui

@@ -62,8 +62,9 @@ class ScreenshotReferenceTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QApplication::processEvents();
-    // Layout: the map in the centre, most of the window; the docks on the right, visible,
-    // inside the window, none overlapping the map or each other.
+    // Layout: the map in the centre, the largest part of the window; the planning docks on the
+    // right, the results under the map, all visible, inside the window, none overlapping the map
+    // or each other.
     MapWidget* map = w.mapWidget();
     const QRect window = w.rect();
     const QRect mapRect(map->mapTo(&w, QPoint(0, 0)), map->size());
@@ -71,7 +72,13 @@ class ScreenshotReferenceTest : public QObject {
           mapRect.height(), mapRect.x(), mapRect.y());
     QVERIFY(window.contains(mapRect));
     QVERIFY(mapRect.width() >= window.width() / 2);
-    QVERIFY(mapRect.height() >= window.height() * 3 / 5);
+    QVERIFY(mapRect.height() >= window.height() * 2 / 5);
+    auto* plots = w.findChild<QDockWidget*>(QStringLiteral("plotsDock"));
+    QVERIFY(plots && plots->isVisible());
+    const QRect plotsRect(plots->mapTo(&w, QPoint(0, 0)), plots->size());
+    QVERIFY(window.contains(plotsRect));
+    QVERIFY(plotsRect.top() >= mapRect.bottom());  // the results under the map
+    QVERIFY(plotsRect.height() > 150);
     std::vector<QRect> docks;
     for (const char* name : {"missionDock", "messagesDock"}) {
       auto* dock = w.findChild<QDockWidget*>(QString::fromLatin1(name));

@@ -11,7 +11,7 @@ int runCheck(const std::vector<std::string>& argv) {
   const Args args(argv, {}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli check SCENARIO (see vizir-cli check --help)");
-  loadMission(args.positional()[0]);  // throws ScenarioError listing every problem
+  loadMissionWithRoutes(args.positional()[0]);  // throws ScenarioError listing every problem
   std::cout << "ok\n";
   return 0;
 }
@@ -20,8 +20,10 @@ const CommandRegistration kCheck{Command{
     "check", "validate a scenario file (prints ok, or every error)",
     "usage: vizir-cli check SCENARIO\n\n"
     "Reads SCENARIO (a vizir-scenario/1 JSON file) and checks its syntax, keys, types and\n"
-    "values. Prints \"ok\" on stdout and exits 0 when it is valid; otherwise prints every\n"
-    "problem found on stderr, one a line as FILE: /json/pointer: what is wrong, and exits 2.\n",
+    "values, the work limits of the commands (README, Limits) and that it has a route to guide\n"
+    "(as guidance and simulate require). Prints \"ok\" on stdout and exits 0 when it is valid;\n"
+    "otherwise prints every problem found on stderr, one a line as FILE: /json/pointer: what\n"
+    "is wrong, and exits 2.\n",
     runCheck}};
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include "app/cli/progress_printer.hpp"
 #include "core/guidance/guidance_csv.hpp"
 #include "core/guidance/guidance_plan.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/telemetry/aem.hpp"
 #include "core/telemetry/oem.hpp"
@@ -41,9 +41,12 @@ int runGuidance(const std::vector<std::string>& argv) {
   const Args args(argv, {"out", "step", "route", "format"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli guidance SCENARIO --out guidance.csv (see --help)");
-  const Mission mission = loadMission(args.positional()[0]);
   const double step = args.number("step", 0.1, 1e-4, 3600.0);
   const std::string out_path = args.value("out").value_or("guidance.csv");
+  RunFiles files;
+  files.input(args.positional()[0]);
+  files.output("out", out_path);
+  const Mission mission = loadMissionWithRoutes(args.positional()[0]);
   GuidanceOptions options;
   options.only_route = args.optionalInteger("route", 0, 1 << 20);
   const std::string format = args.value("format").value_or("csv");
@@ -51,17 +54,19 @@ int runGuidance(const std::vector<std::string>& argv) {
     throw InputError("--format: expected csv, aem or oem, got '" + format + "'");
   const Progress progress = terminalProgress("guidance");
   const auto plan = GuidancePlan::compute(mission, options, progress);
+  double rows = 0.0;
+  for (const RouteGuidance& route : plan->routes()) rows += (route.t1_s - route.t0_s) / step + 1.0;
+  checkOutputRows(rows, "step", "the guidance every " + std::to_string(step) + " s");
+  std::ostream& out = files.stream(out_path);
   if (format != "csv") {
-    writeFileAtomic(out_path, ccsdsText(*plan, mission, step, format));
-    endProgress();
-    return 0;
+    out << ccsdsText(*plan, mission, step, format);
+  } else {
+    writeCsvHeader(out, guidanceCsvColumns());
+    for (const RouteGuidance& route : plan->routes())
+      for (double t : outputTimes(route.t0_s, route.t1_s, step))
+        writeCsvRow(out, guidanceCsvRow(plan->sample(route, t), plan->environment().camera()));
   }
-  AtomicOutputFile out(out_path);
-  writeCsvHeader(out.stream(), guidanceCsvColumns());
-  for (const RouteGuidance& route : plan->routes())
-    for (double t : outputTimes(route.t0_s, route.t1_s, step))
-      writeCsvRow(out.stream(), guidanceCsvRow(plan->sample(route, t), plan->environment().camera()));
-  out.commit();
+  files.commit();
   endProgress();
   return 0;
 }

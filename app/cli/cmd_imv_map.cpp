@@ -1,12 +1,14 @@
 // vizir-cli imv-map SCENARIO --law alignment|optimal --grid-deg G --step-deg S --out map.csv
 //                   [--array K] [--time T] [--threads N]
+#include <cmath>
 #include <iostream>
 
 #include "app/cli/command.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "core/guidance/guidance_environment.hpp"
 #include "core/guidance/optimal/imv_map.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/util/errors.hpp"
 
@@ -17,6 +19,10 @@ int runImvMap(const std::vector<std::string>& argv) {
   const Args args(argv, {"law", "grid-deg", "step-deg", "out", "array", "time", "threads"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli imv-map SCENARIO --law alignment|optimal --out map.csv (see --help)");
+  const std::string out_path = args.value("out").value_or("map.csv");
+  RunFiles files;
+  files.input(args.positional()[0]);
+  files.output("out", out_path);
   const Mission mission = loadMission(args.positional()[0]);
   ImvMapOptions o;
   const std::string law = args.value("law").value_or("optimal");
@@ -27,13 +33,18 @@ int runImvMap(const std::vector<std::string>& argv) {
   o.reference_array = args.integer("array", 0, 0, 1 << 20);
   o.t_s = args.number("time", 0.0, 0.0, 1e9);
   o.threads = args.integer("threads", 0, 0, 256);
-  const std::string out_path = args.value("out").value_or("map.csv");
+  const double side = 2.0 * std::floor(o.grid_deg / o.step_deg) + 1.0;
+  if (side * side > kMaxImvMapPoints)
+    throw InputError("option --step-deg: a grid of +-" + std::to_string(o.grid_deg) + " deg in steps of " +
+                     std::to_string(o.step_deg) + " deg has " + std::to_string(static_cast<long long>(side)) +
+                     " samples a side, beyond the limit of " +
+                     std::to_string(static_cast<long long>(std::sqrt(kMaxImvMapPoints))) + " (README, Limits)");
   const GuidanceEnvironment env(mission, std::max(0.0, o.t_s - 10.0), o.t_s + 10.0);
   const auto rows = computeImvMap(env, o, terminalProgress("imv-map"));
-  AtomicOutputFile out(out_path);
-  writeCsvHeader(out.stream(), imvMapColumns());
-  for (const ImvMapRow& r : rows) writeCsvRow(out.stream(), imvMapCsvRow(r));
-  out.commit();
+  std::ostream& out = files.stream(out_path);
+  writeCsvHeader(out, imvMapColumns());
+  for (const ImvMapRow& r : rows) writeCsvRow(out, imvMapCsvRow(r));
+  files.commit();
   endProgress();
   return 0;
 }

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "app/cli/command.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
 #include "core/simulation/monte_carlo_csv.hpp"
 #include "core/util/errors.hpp"
 
@@ -14,6 +14,11 @@ int runMerge(const std::vector<std::string>& argv) {
   const Args args(argv, {"out", "summary"}, {});
   if (args.positional().empty())
     throw InputError("usage: vizir-cli mc-merge SHARD.csv... --out merged.csv (see --help)");
+  RunFiles files;
+  for (const std::string& path : args.positional()) files.input(path);
+  const std::string out_path = args.require("out");
+  files.output("out", out_path);
+  if (const auto summary = args.value("summary")) files.output("summary", *summary);
   std::vector<MonteCarloStudy> shards;
   for (const std::string& path : args.positional()) {
     std::ifstream in(path);
@@ -24,11 +29,10 @@ int runMerge(const std::vector<std::string>& argv) {
   if (static_cast<long>(merged.runs.size()) != merged.n_runs)
     std::cerr << "mc-merge: warning: " << merged.runs.size() << " of the study's " << merged.n_runs
               << " runs present\n";
-  AtomicOutputFile out(args.require("out"));
-  writeMonteCarloCsv(out.stream(), merged);
+  writeMonteCarloCsv(files.stream(out_path), merged);
   const std::string percentiles = monteCarloPercentilesJson(merged.runs);
-  if (const auto summary = args.value("summary")) writeFileAtomic(*summary, percentiles);
-  out.commit();
+  if (const auto summary = args.value("summary")) files.write(*summary, percentiles);
+  files.commit();
   if (!args.has("summary")) std::cout << percentiles;
   return 0;
 }

@@ -5,7 +5,7 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/telemetry_input.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
 #include "core/telemetry/attitude_frame.hpp"
@@ -26,6 +26,12 @@ int runReplay(const std::vector<std::string>& argv) {
   const Args args(argv, {"out", "step", "scenario", "smooth", "max-gap-s", "attitude"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli replay TELEMETRY --out replay.csv (see --help)");
+  RunFiles files;
+  files.input(args.positional()[0]);
+  for (const char* in : {"attitude", "scenario"})
+    if (args.has(in)) files.input(args.require(in));
+  const std::string out_path = args.value("out").value_or("replay.csv");
+  files.output("out", out_path);
   std::optional<JulianDate2> epoch;
   std::optional<Eigen::Quaterniond> q_cam_from_body;  // the scenario's mount, for INSTRUMENT_1
   if (args.has("scenario")) {
@@ -50,18 +56,16 @@ int runReplay(const std::vector<std::string>& argv) {
   for (const ReplayBlockSummary* s : {&replay.positionSummary(), &replay.attitudeSummary()})
     if (s->samples && s->period_s > 0.0) period = std::min(period == 1.0 ? s->period_s : period, s->period_s);
   const double step = args.number("step", period, 1e-4, 86400.0);
-  const double rows = (replay.t1_s() - replay.t0_s()) / step;
-  if (rows > 2e7)
-    throw InputError("replay: " + std::to_string(static_cast<long long>(rows)) +
-                     " output rows from t = " + std::to_string(replay.t0_s()) + " to " +
-                     std::to_string(replay.t1_s()) + " s; give a larger --step");
-  AtomicOutputFile out(args.value("out").value_or("replay.csv"));
-  writeCsvHeader(out.stream(), replayCsvColumns());
+  checkOutputRows((replay.t1_s() - replay.t0_s()) / step + 1.0, "step",
+                  "the replay from t = " + std::to_string(replay.t0_s()) + " to " +
+                      std::to_string(replay.t1_s()) + " s every " + std::to_string(step) + " s");
+  std::ostream& out = files.stream(out_path);
+  writeCsvHeader(out, replayCsvColumns());
   std::optional<MissionClock> clock;
   if (replay.epochUtc()) clock.emplace(*replay.epochUtc());
   for (double t : outputTimes(replay.t0_s(), replay.t1_s(), step))
-    writeCsvRow(out.stream(), replayCsvRow(replay.at(t), clock ? &*clock : nullptr));
-  out.commit();
+    writeCsvRow(out, replayCsvRow(replay.at(t), clock ? &*clock : nullptr));
+  files.commit();
   printSummary("position", replay.positionSummary());
   printSummary("attitude", replay.attitudeSummary());
   const size_t shown = std::min<size_t>(replay.events().size(), 200);

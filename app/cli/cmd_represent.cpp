@@ -1,4 +1,5 @@
 // vizir-cli represent SCENARIO --interval-s T --out fit.json [--route N]
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -7,8 +8,9 @@
 #include "core/earth/constants.hpp"
 #include "core/guidance/guidance_plan.hpp"
 #include "core/guidance/guidance_representation.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/mission/mission_limits.hpp"
 
 namespace vizir::cli {
 namespace {
@@ -17,14 +19,25 @@ int runRepresent(const std::vector<std::string>& argv) {
   const Args args(argv, {"out", "interval-s", "route"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli represent SCENARIO --interval-s T --out fit.json (see --help)");
-  const Mission mission = loadMission(args.positional()[0]);
   const double interval = args.number("interval-s", 10.0, 1e-2, 86400.0);
   const std::string out_path = args.value("out").value_or("fit.json");
+  RunFiles files;
+  files.input(args.positional()[0]);
+  files.output("out", out_path);
+  const Mission mission = loadMissionWithRoutes(args.positional()[0]);
   GuidanceOptions options;
   options.only_route = args.optionalInteger("route", 0, 1 << 20);
   const auto plan = GuidancePlan::compute(mission, options, terminalProgress("represent"));
+  double intervals = 0.0;
+  for (const RouteGuidance& r : plan->routes())
+    if (r.route_index >= 0) intervals += std::ceil((r.t1_s - r.t0_s) / interval);
+  if (intervals > kMaxFitIntervals)
+    throw InputError("option --interval-s: " + std::to_string(static_cast<long long>(intervals)) +
+                     " intervals of " + std::to_string(interval) + " s, beyond the limit of " +
+                     std::to_string(static_cast<long long>(kMaxFitIntervals)) + " (README, Limits)");
   const auto routes = representGuidance(*plan, interval);
-  writeFileAtomic(out_path, representationJson(routes, interval));
+  files.write(out_path, representationJson(routes, interval));
+  files.commit();
   endProgress();
   for (const RouteRepresentation& r : routes)
     std::printf("route %d: %zu intervals, max angle error %.3g arcsec, max rate error %.3g deg/s\n",

@@ -7,7 +7,7 @@
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/simulate_mc.hpp"
 #include "core/guidance/guidance_plan.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/sim_csv.hpp"
 #include "core/simulation/route_simulation.hpp"
@@ -47,25 +47,34 @@ int runSimulate(const std::vector<std::string>& argv) {
   const Args args(argv, simulateValueOptions(), {"sign-flips"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli simulate SCENARIO --out sim.csv (see --help)");
-  const Mission mission = loadMission(args.positional()[0]);
+  const bool monte_carlo = args.has("monte-carlo");
+  const std::string out_path = args.value("out").value_or(monte_carlo ? "runs.csv" : "sim.csv");
+  RunFiles files;
+  files.input(args.positional()[0]);
+  files.output("out", out_path);
+  if (const auto summary = args.value("summary")) files.output("summary", *summary);
+  if (!monte_carlo && args.has("telemetry")) files.output("telemetry", args.require("telemetry"));
+  const Mission mission = loadMissionWithRoutes(args.positional()[0]);
   GuidanceOptions goptions;
   goptions.only_route = args.optionalInteger("route", 0, 1 << 20);
   const std::string format = args.value("format").value_or("csv");
   if (format != "csv" && format != "aem" && format != "oem")
     throw InputError("--format: expected csv, aem or oem, got '" + format + "'");
-  if (args.has("monte-carlo")) {
+  if (monte_carlo) {
     if (args.has("telemetry") || args.has("format"))
       throw InputError("--telemetry and --format are for a single simulation, not --monte-carlo");
-    return runMonteCarlo(args, mission, goptions);
+    return runMonteCarlo(args, mission, goptions, files, out_path);
   }
   std::optional<SynthOptions> synth;
   if (args.has("telemetry")) synth = synthOptionsFromArgs(args);
 
   SimulationOptions options;
   if (args.has("step")) options.output_step_s = args.number("step", 0.0, 1e-4, 3600.0);
-  const std::string out_path = args.value("out").value_or("sim.csv");
   const Progress progress = terminalProgress("simulate");
   const auto plan = GuidancePlan::compute(mission, goptions, progress);
+  if (synth)
+    checkOutputRows((plan->routes().back().t1_s - plan->routes().front().t0_s) / synth->period_s,
+                    "period-s", "telemetry every " + std::to_string(synth->period_s) + " s");
   std::vector<RouteSimulation> sims;
   try {
     sims = simulatePlan(mission, *plan, options, progress);
@@ -85,17 +94,17 @@ int runSimulate(const std::vector<std::string>& argv) {
     synth->t1_s = truth.t1_s;
     tm_text = telemetryCsvText(synthesizeTelemetry(truth.truth, *synth, missionEpochUtc(mission)));
   }
-  AtomicOutputFile out(out_path);
+  std::ostream& out = files.stream(out_path);
   if (format == "csv") {
-    writeCsvHeader(out.stream(), simCsvColumns());
+    writeCsvHeader(out, simCsvColumns());
     for (const RouteSimulation& s : sims)
-      for (const SimRow& row : s.rows) writeCsvRow(out.stream(), simCsvRow(row, plan->environment().camera()));
+      for (const SimRow& row : s.rows) writeCsvRow(out, simCsvRow(row, plan->environment().camera()));
   } else {
-    out.stream() << simCcsdsText(sims, mission, format);
+    out << simCcsdsText(sims, mission, format);
   }
-  if (const auto summary = args.value("summary")) writeFileAtomic(*summary, simulationSummaryJson(sims).dump(2) + "\n");
-  if (synth) writeFileAtomic(args.require("telemetry"), tm_text);
-  out.commit();
+  if (const auto summary = args.value("summary")) files.write(*summary, simulationSummaryJson(sims).dump(2) + "\n");
+  if (synth) files.write(args.require("telemetry"), tm_text);
+  files.commit();
   endProgress();
   return 0;
 }

@@ -4,7 +4,7 @@
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/telemetry_input.hpp"
 #include "core/guidance/guidance_plan.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/telemetry/synthesizer.hpp"
 #include "core/telemetry/telemetry_csv.hpp"
@@ -19,13 +19,18 @@ int runSynth(const std::vector<std::string>& argv) {
   const Args args(argv, value_options, {"sign-flips"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli synth-telemetry SCENARIO --out tm.csv (see --help)");
-  const Mission mission = loadMission(args.positional()[0]);
   SynthOptions o = synthOptionsFromArgs(args);
+  const std::string out_path = args.value("out").value_or("tm.csv");
+  RunFiles files;
+  files.input(args.positional()[0]);
+  files.output("out", out_path);
+  const Mission mission = loadMissionWithRoutes(args.positional()[0]);
   const auto plan = GuidancePlan::compute(mission, {}, terminalProgress("synth-telemetry"));
   endProgress();
-  if (plan->routes().empty()) throw InputError(args.positional()[0] + ": no routes to synthesise");
   o.t0_s = plan->routes().front().t0_s;
   o.t1_s = plan->routes().back().t1_s;
+  checkOutputRows((o.t1_s - o.t0_s) / o.period_s + 1.0, "period-s",
+                  "telemetry every " + std::to_string(o.period_s) + " s");
   const auto& m = mission.camera.mount_quat_cam_from_body;
   const Eigen::Quaterniond q_cam_from_body = Eigen::Quaterniond(m[0], m[1], m[2], m[3]).normalized();
   auto truth = [&](double t) {
@@ -38,7 +43,8 @@ int runSynth(const std::vector<std::string>& argv) {
     return x;
   };
   const Telemetry tm = synthesizeTelemetry(truth, o, missionEpochUtc(mission));
-  writeFileAtomic(args.value("out").value_or("tm.csv"), telemetryCsvText(tm));
+  files.write(out_path, telemetryCsvText(tm));
+  files.commit();
   return 0;
 }
 

@@ -1,9 +1,11 @@
 #include "app/cli/command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <unistd.h>
 
+#include "core/mission/mission_limits.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir::cli {
@@ -11,6 +13,14 @@ namespace vizir::cli {
 std::map<std::string, Command>& commandRegistry() {
   static std::map<std::string, Command> registry;
   return registry;
+}
+
+void checkOutputRows(double rows, const std::string& option, const std::string& what) {
+  if (!(rows <= kMaxOutputRows))
+    throw InputError("option --" + option + ": " + what + " makes " +
+                     std::to_string(static_cast<long long>(std::min(rows, 9e18))) +
+                     " rows, beyond the limit of " + std::to_string(static_cast<long long>(kMaxOutputRows)) +
+                     " (README, Limits)");
 }
 
 bool stderrIsTerminal() { return ::isatty(2) == 1; }

@@ -51,6 +51,10 @@ struct CommandRegistration {
   explicit CommandRegistration(Command c) { commandRegistry()[c.name] = std::move(c); }
 };
 
+/// Work limit of an output (core/mission/mission_limits.hpp): InputError "option --OPTION: WHAT
+/// makes N rows, beyond the limit of kMaxOutputRows (README, Limits)" when `rows` exceeds it.
+void checkOutputRows(double rows, const std::string& option, const std::string& what);
+
 /// True when stderr is a terminal (progress is shown only then).
 bool stderrIsTerminal();
 

@@ -1,9 +1,10 @@
 #include "app/cli/simulate_mc.hpp"
 
+#include <cmath>
 #include <iostream>
 
 #include "app/cli/progress_printer.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/simulation/monte_carlo_csv.hpp"
 #include "core/util/errors.hpp"
 
@@ -51,7 +52,8 @@ std::string monteCarloUsage() {
          "percentiles.json: mean, min, p50, p90, p95, p99, max of each figure (stdout if absent).\n";
 }
 
-int runMonteCarlo(const Args& args, const Mission& mission, const GuidanceOptions& goptions) {
+int runMonteCarlo(const Args& args, const Mission& mission, const GuidanceOptions& goptions,
+                  RunFiles& files, const std::string& out_path) {
   const long n = args.integer("monte-carlo", 0, 1, 1000000);
   const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 2147483647));
   auto [shard, shards] = args.has("shard") ? parseShard(*args.value("shard")) : std::pair<int, int>{0, 1};
@@ -64,15 +66,21 @@ int runMonteCarlo(const Args& args, const Mission& mission, const GuidanceOption
   if (args.has("step")) throw InputError("option --step: not used with --monte-carlo (figures only)");
   const Progress progress = terminalProgress("simulate");
   const auto plan = GuidancePlan::compute(mission, goptions, progress);
+  const double steps = (plan->routes().back().t1_s - plan->routes().front().t0_s) / mission.simulation.step_s;
+  const double runs = std::ceil(double(n) / shards);
+  if (runs * steps > kMaxMonteCarloSteps)
+    throw InputError("option --monte-carlo: " + std::to_string(static_cast<long long>(runs)) + " runs of " +
+                     std::to_string(static_cast<long long>(steps)) + " steps each are beyond the limit of " +
+                     std::to_string(static_cast<long long>(kMaxMonteCarloSteps)) +
+                     " steps (README, Limits): split the study with --shard i/n");
   MonteCarloStudy study;
   study.n_runs = n;
   study.base_seed = seed;
   study.runs = runMonteCarlo(mission, *plan, spread, n, seed, shard, shards, threads, progress);
-  AtomicOutputFile out(args.value("out").value_or("runs.csv"));
-  writeMonteCarloCsv(out.stream(), study);
+  writeMonteCarloCsv(files.stream(out_path), study);
   const std::string percentiles = monteCarloPercentilesJson(study.runs);
-  if (const auto summary = args.value("summary")) writeFileAtomic(*summary, percentiles);
-  out.commit();
+  if (const auto summary = args.value("summary")) files.write(*summary, percentiles);
+  files.commit();
   endProgress();
   if (!args.has("summary")) std::cout << percentiles;
   return 0;

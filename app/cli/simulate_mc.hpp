@@ -7,6 +7,7 @@
 
 #include "app/cli/command.hpp"
 #include "core/guidance/guidance_plan.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission.hpp"
 
 namespace vizir::cli {
@@ -14,6 +15,8 @@ namespace vizir::cli {
 /// Every value option of `simulate`, Monte Carlo ones included.
 std::set<std::string> simulateValueOptions();
 std::string monteCarloUsage();
-int runMonteCarlo(const Args& args, const Mission& mission, const GuidanceOptions& goptions);
+/// The study; writes `out_path` (and --summary when given), both declared in `files`.
+int runMonteCarlo(const Args& args, const Mission& mission, const GuidanceOptions& goptions,
+                  RunFiles& files, const std::string& out_path);
 
 }  // namespace vizir::cli

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/earth/constants.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/route/geodesic_route.hpp"
 #include "core/util/errors.hpp"
 
@@ -87,6 +88,10 @@ std::vector<StripPlan> planStrips(const SegmentContext& ctx, int k, double* t_cl
   // centroid's range, and the polygon's edge must not lie on a swath's very edge.
   cmin -= 0.05 * width;
   cmax += 0.05 * width;
+  if (!((cmax - cmin) / spacing <= kMaxAreaStrips))  // README, Limits
+    throw InputError("the area is " + std::to_string((cmax - cmin) / 1e3) + " km across the track and a strip " +
+                     std::to_string(spacing / 1e3) + " km apart from the next: more than " +
+                     std::to_string(static_cast<int>(kMaxAreaStrips)) + " strips (README, Limits)");
   const int n = 1 + std::max(0, static_cast<int>(std::ceil((cmax - cmin - width) / spacing - 1e-9)));
   const double cmid = 0.5 * (cmin + cmax);
   std::vector<StripPlan> out;

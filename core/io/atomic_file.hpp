@@ -1,5 +1,7 @@
 // Atomic output: everything is written to a temporary file beside the target and renamed over it
 // only when complete, so a crash or an error never leaves a half-written file (interfaces.md).
+// The temporary (TARGET.tmp.PID) is registered for removal on SIGINT/SIGTERM/SIGHUP
+// (core/io/temp_registry.hpp). Several outputs of one run: core/io/run_files.hpp.
 #pragma once
 
 #include <fstream>
@@ -23,14 +25,21 @@ class AtomicOutputFile {
   AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
 
   std::ostream& stream() { return out_; }
+  /// finish() then publish().
   void commit();
+  /// Flushes, closes and syncs the temporary; throws (naming the path) when a write failed.
+  void finish();
+  /// Renames the finished temporary into place.
+  void publish();
   const std::string& path() const { return path_; }
+  bool direct() const { return direct_; }  ///< written in place (a device or FIFO)
 
  private:
   std::string path_;
   bool direct_ = false;
   std::string tmp_path_;
   std::ofstream out_;
+  bool finished_ = false;
   bool committed_ = false;
 };
 

@@ -28,6 +28,12 @@ Mission parseMission(const std::string& text, const std::string& file_label);
 /// Reads and parses a file; an unreadable or empty file is a ScenarioError too.
 Mission loadMission(const std::string& path);
 
+/// loadMission, and the rule of the commands that compute the routes (check, guidance, simulate,
+/// represent, synth-telemetry, render): at least one route, else the ScenarioError
+/// "FILE: /routes: the mission has no route to guide". A mission without routes is a draft: the
+/// GUI edits and saves it, imv-map and map-frame (which need no route) take it.
+Mission loadMissionWithRoutes(const std::string& path);
+
 /// Canonical JSON text (2-space indent, every key written, stable order): parseMission of it
 /// gives back an identical Mission, and serialising that gives identical text.
 std::string missionToJson(const Mission& m);

@@ -15,7 +15,9 @@
 #include <set>
 #include <sstream>
 
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_detail.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/mission/mission_names.hpp"
 
@@ -416,6 +418,29 @@ void parseView(const Json* v, std::optional<ViewSpec>& out, Diagnostics& d) {
   });
 }
 
+/// The byte offset where arrays and objects first nest deeper than kMaxJsonDepth (outside
+/// strings), or npos. Checked before parsing: a value nested 100,000 deep must not reach the
+/// parser's or the document's recursion.
+size_t tooDeepAt(const std::string& text) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (ch == '\\') escaped = true;
+      else if (ch == '"') in_string = false;
+    } else if (ch == '"') {
+      in_string = true;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
 /// Parses `text`, recording every key that appears twice in one object (nlohmann keeps the
 /// last silently, which would hide a typo-level mistake) with its path.
 Json parseRejectingDuplicates(const std::string& text, Diagnostics& d) {
@@ -469,6 +494,11 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
   have_document = false;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     d.addFile("the file is empty");
+    return;
+  }
+  if (const size_t deep = tooDeepAt(text); deep != std::string::npos) {
+    d.addFile(lineColumn(text, deep) + ": arrays and objects nested more than " +
+              std::to_string(kMaxJsonDepth) + " deep (README, Limits)");
     return;
   }
   Json doc;
@@ -570,12 +600,23 @@ Mission parseMission(const std::string& text, const std::string& file_label) {
 }
 
 Mission loadMission(const std::string& path) {
+  try {
+    checkInputFile(path);  // a directory is said to be one, not "the file is empty"
+  } catch (const InputError& e) {
+    throw ScenarioError({e.what()});
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError({path + ": cannot read the file: " + std::strerror(errno)});
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw ScenarioError({path + ": error while reading the file"});
   return parseMission(ss.str(), path);
+}
+
+Mission loadMissionWithRoutes(const std::string& path) {
+  Mission m = loadMission(path);
+  if (m.routes.empty()) throw ScenarioError({path + ": /routes: the mission has no route to guide"});
+  return m;
 }
 
 std::vector<std::string> validateMission(const Mission& m, const std::string& file_label) {

@@ -27,6 +27,10 @@
 //          period_s > 0.
 // disturb  inertia_error_kg_m2 finite and symmetric, inertia + error positive definite.
 // sim      step_s > 0 and <= controller.period_s; initial errors finite.
+// limits   (core/mission/mission_limits.hpp) zones <= kMaxArrayZones; step_s and period_s >=
+//          kMinSimulationStep_s; start_s <= kMaxRouteStart_s; duration_s in [kMinRouteDuration_s,
+//          kMaxRouteDuration_s]; the closed loop over the routes' span within kMaxSimulationSteps
+//          steps and kMaxSimulationRows control periods.
 // routes   law pairs with the kind (track: zero_pitch | alignment | optimal; orthodromic,
 //          curve, area, stereo: route_following | optimal); start_s >= 0; duration_s > 0 if
 //          given; reference_array indexes camera.arrays. track: start_roll_deg and
@@ -45,11 +49,13 @@
 //          > 1e-6).
 // Not checked here (needs the orbit geometry): an orthodromic/curve duration_s longer than the
 // route's length allows; that is the route builder's error.
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
 
 #include "core/mission/mission_detail.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_names.hpp"
 #include "core/time/utc_time.hpp"
 
@@ -198,6 +204,9 @@ void checkCamera(Checker& c, const CameraSpec& cam) {
     c.finite(a + "/z_mm", s.z_mm);
     c.positive(a + "/half_length_mm", s.half_length_mm);
     if (s.zones < 1) c.add(a + "/zones", "must be >= 1, got " + std::to_string(s.zones));
+    if (s.zones > kMaxArrayZones)
+      c.add(a + "/zones", std::to_string(s.zones) + " zones is beyond the limit of " +
+                              std::to_string(kMaxArrayZones) + " (README, Limits)");
   }
   const auto& q = cam.mount_quat_cam_from_body;
   const std::string qp = p + "/mount_quat_cam_from_body";
@@ -273,6 +282,9 @@ void checkController(Checker& c, const ControllerSpec& k) {
           "bandwidth_hz and damping go together: this one is missing");
   }
   c.positive(p + "/period_s", k.period_s);
+  if (std::isfinite(k.period_s) && k.period_s > 0.0 && k.period_s < kMinSimulationStep_s)
+    c.add(p + "/period_s", "control period " + numberText(k.period_s) + " s is below the limit of " +
+                               numberText(kMinSimulationStep_s) + " s (README, Limits)");
 }
 
 void checkDisturbances(Checker& c, const DisturbancesSpec& d, const Mat3d& inertia) {
@@ -287,6 +299,9 @@ void checkDisturbances(Checker& c, const DisturbancesSpec& d, const Mat3d& inert
 void checkSimulation(Checker& c, const SimulationSpec& s, double period_s) {
   const std::string p = "/simulation";
   c.positive(p + "/step_s", s.step_s);
+  if (std::isfinite(s.step_s) && s.step_s > 0.0 && s.step_s < kMinSimulationStep_s)
+    c.add(p + "/step_s", "step " + numberText(s.step_s) + " s is below the limit of " +
+                             numberText(kMinSimulationStep_s) + " s (README, Limits)");
   if (std::isfinite(s.step_s) && std::isfinite(period_s) && s.step_s > period_s)
     c.add(p + "/step_s", "step " + numberText(s.step_s) +
                              " s is longer than the control period controller.period_s = " +
@@ -338,7 +353,17 @@ void checkRoute(Checker& c, const std::string& p, const RouteSpec& r, size_t n_a
                           toString(r.law) + "\" (expected " + allowedLawsText(r.kind) + ")");
   if (c.finite(p + "/start_s", r.start_s) && r.start_s < 0.0)
     c.add(p + "/start_s", "must be >= 0, got " + numberText(r.start_s));
-  if (r.duration_s) c.positive(p + "/duration_s", *r.duration_s);
+  else if (r.start_s > kMaxRouteStart_s)
+    c.add(p + "/start_s", "start " + numberText(r.start_s) + " s is beyond the limit of " +
+                              numberText(kMaxRouteStart_s) + " s (7 days after the epoch; README, Limits)");
+  if (r.duration_s && c.finite(p + "/duration_s", *r.duration_s)) {
+    if (!(*r.duration_s > 0.0))
+      c.add(p + "/duration_s", "must be > 0, got " + numberText(*r.duration_s));
+    else if (*r.duration_s < kMinRouteDuration_s || *r.duration_s > kMaxRouteDuration_s)
+      c.add(p + "/duration_s", "duration " + numberText(*r.duration_s) + " s is outside the limits [" +
+                                   numberText(kMinRouteDuration_s) + ", " + numberText(kMaxRouteDuration_s) +
+                                   "] s (README, Limits)");
+  }
   if (r.reference_array < 0 || static_cast<size_t>(r.reference_array) >= n_arrays)
     c.add(p + "/reference_array", "array index " + std::to_string(r.reference_array) +
                                       " is not in camera.arrays (" + std::to_string(n_arrays) +
@@ -429,6 +454,42 @@ void checkView(Checker& c, const ViewSpec& v) {
   }
 }
 
+/// The closed loop runs from the first route's start to the last route's end: a lower bound of
+/// that span from the keys (a route without duration_s: a track's 60 s, an area's or a stereo
+/// pair's 900 s window, a path's 0), so that check refuses what simulate would (the exact span is
+/// checked again by the simulation, core/simulation/route_simulation.cpp).
+void checkSimulationWork(Checker& c, const Mission& m) {
+  if (m.routes.empty()) return;
+  double t0 = 1e300, t1 = -1e300;
+  for (const RouteSpec& r : m.routes) {
+    if (!std::isfinite(r.start_s) || r.start_s < 0.0 || r.start_s > kMaxRouteStart_s) return;
+    double d = 0.0;
+    if (r.kind == RouteKind::Track) d = 60.0;
+    if (r.kind == RouteKind::Area || r.kind == RouteKind::Stereo) d = 900.0;
+    if (r.duration_s) d = *r.duration_s;
+    if (!std::isfinite(d) || d < 0.0 || d > kMaxRouteDuration_s) return;
+    t0 = std::min(t0, r.start_s);
+    t1 = std::max(t1, r.start_s + d);
+  }
+  const double step = m.simulation.step_s, period = m.controller.period_s;
+  if (!(step >= kMinSimulationStep_s) || !(period >= kMinSimulationStep_s) || !std::isfinite(step) ||
+      !std::isfinite(period))
+    return;  // their own messages
+  const double span = t1 - t0;
+  const std::string from = " from t = " + numberText(t0) + " to " + numberText(t1) + " s";
+  if (span / step > kMaxSimulationSteps)
+    c.add("/simulation/step_s", "the closed loop" + from + " at step " + numberText(step) +
+                                    " s takes " + numberText(std::ceil(span / step)) +
+                                    " steps, beyond the limit of " + numberText(kMaxSimulationSteps) +
+                                    " (README, Limits): give a larger step_s");
+  else if (span / period > kMaxSimulationRows)
+    c.add("/controller/period_s", "the closed loop" + from + " sampled every control period " +
+                                      numberText(period) + " s keeps " +
+                                      numberText(std::ceil(span / period)) +
+                                      " samples, beyond the limit of " + numberText(kMaxSimulationRows) +
+                                      " (README, Limits): give a larger period_s");
+}
+
 }  // namespace
 
 void validateInto(const Mission& m, Diagnostics& d) {
@@ -446,6 +507,7 @@ void validateInto(const Mission& m, Diagnostics& d) {
   checkDisturbances(c, m.disturbances, m.spacecraft.inertia_kg_m2);
   checkSimulation(c, m.simulation, m.controller.period_s);
   checkRoutes(c, m.routes, m.camera.arrays.size());
+  checkSimulationWork(c, m);
   if (m.view) checkView(c, *m.view);
 }
 

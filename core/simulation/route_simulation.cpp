@@ -10,6 +10,7 @@
 #include "core/earth/ray_ellipsoid.hpp"
 #include "core/frames/eci_ecef.hpp"
 #include "core/imaging/sight.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/simulation/plan_reference.hpp"
 #include "core/util/errors.hpp"
 
@@ -102,6 +103,23 @@ void accumulate(SimFigures& f, const SimRow& r, long* missed) {
   f.max_wheel_momentum_N_m_s = std::max(f.max_wheel_momentum_N_m_s, h);
 }
 
+// The work limits of core/mission/mission_limits.hpp on the exact span (check estimated it from
+// the keys): before any step is taken.
+void checkSimulationWork(const Mission& m, double t0_s, double t1_s, const std::optional<double>& output_step_s) {
+  const double span = t1_s - t0_s;
+  const std::string from = "the closed loop from t = " + std::to_string(t0_s) + " to " + std::to_string(t1_s) + " s";
+  if (span / m.simulation.step_s > kMaxSimulationSteps)
+    throw InputError("/simulation/step_s: " + from + " at step " + std::to_string(m.simulation.step_s) +
+                     " s takes more than " + std::to_string(static_cast<long long>(kMaxSimulationSteps)) +
+                     " steps (README, Limits): give a larger step_s");
+  const double out_step = output_step_s.value_or(m.controller.period_s);
+  if (span / out_step > kMaxSimulationRows)
+    throw InputError(std::string(output_step_s ? "option --step" : "/controller/period_s") + ": " + from +
+                     " output every " + std::to_string(out_step) + " s keeps more than " +
+                     std::to_string(static_cast<long long>(kMaxSimulationRows)) +
+                     " rows (README, Limits): give a larger one");
+}
+
 // Splits the period [c.t_s, c.t_s + c.duration_s] among the stretches it overlaps.
 struct StretchClock {
   double duration_s = 0.0, saturated_s = 0.0;
@@ -127,6 +145,8 @@ std::vector<RouteSimulation> simulateStretches(const Mission& mission, const Gui
     s.analysis = analyseRoute(mission, plan, r);
     if (options.check_actuators) checkActuatorsCanFollow(s.analysis, r);
   }
+
+  checkSimulationWork(mission, stretches.front()->t0_s, stretches.back()->t1_s, options.output_step_s);
 
   const Eigen::Quaterniond q_cam_from_body = cameraFromBody(mission.camera);
   std::vector<StretchClock> clocks(stretches.size());

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "core/io/run_files.hpp"
 #include "core/telemetry/aem.hpp"
 #include "core/telemetry/oem.hpp"
 #include "core/telemetry/telemetry_csv.hpp"
@@ -10,6 +11,7 @@
 namespace vizir {
 
 Telemetry readTelemetryFile(const std::string& path, const std::optional<JulianDate2>& epoch_utc) {
+  checkInputFile(path);  // a directory is said to be one
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the file");
   std::string first;

@@ -13,3 +13,13 @@ if(VIZIR_FUZZ)
   target_link_libraries(scenario_fuzzer PRIVATE vizir_core)
   target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
+
+# Mutation fuzz of the commands (check, guidance, simulate) through the vizir-cli binary: a fresh
+# seed each run, printed (VIZIR_FUZZ_SEED=S reproduces it); no crash, hang or exit 1.
+add_executable(cli_fuzz cli_fuzz.cpp)
+target_link_libraries(cli_fuzz PRIVATE nlohmann_json::nlohmann_json)
+file(GLOB VIZIR_CLI_FUZZ_CORPUS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/valid/*.json)
+add_test(NAME cli_fuzz_commands
+         COMMAND cli_fuzz --cli $<TARGET_FILE:vizir-cli> --work ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz_work
+                 --mutants 300 --simulations 12 ${VIZIR_CLI_FUZZ_CORPUS})
+set_tests_properties(cli_fuzz_commands PROPERTIES LABELS "fuzz;cli" TIMEOUT 900)

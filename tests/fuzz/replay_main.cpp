@@ -1,13 +1,17 @@
 // Deterministic fuzz smoke test for the ordinary build (no libFuzzer): feeds the fuzz target
 // every file under the given directories, then N seeded mutations of them (bit flips,
-// truncations, byte insertions and deletions, JSON-token and number substitutions).
+// truncations, byte insertions and deletions, JSON-token and number substitutions, nesting past
+// the depth limit). A fresh seed each run, printed; VIZIR_FUZZ_SEED=S or --seed S reproduces one.
 // Usage: scenario_fuzz_replay [--mutations N] [--seed S] DIR_OR_FILE...
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -47,7 +51,7 @@ std::string mutate(std::string s, Rng& rng) {
   const int steps = 1 + static_cast<int>(rng.below(4));
   for (int k = 0; k < steps; ++k) {
     const size_t pos = rng.below(s.size() + 1);
-    switch (rng.below(7)) {
+    switch (rng.below(8)) {
       case 0:  // bit flip
         if (!s.empty()) s[std::min(pos, s.size() - 1)] ^= static_cast<char>(1u << rng.below(8));
         break;
@@ -71,6 +75,11 @@ std::string mutate(std::string s, Rng& rng) {
                   kTokens[rng.below(sizeof kTokens / sizeof *kTokens)]);
         break;
       }
+      case 6: {  // nesting: 63 deep (accepted), 65 or 100000 (past the depth limit)
+        const size_t depth = rng.below(2) ? 65 : (rng.below(2) ? 63 : 100000);
+        s.insert(pos, std::string(depth, '[') + "0" + std::string(rng.below(2) ? depth : depth / 2, ']'));
+        break;
+      }
       default: {  // duplicate a chunk elsewhere
         const size_t from = rng.below(s.size() + 1), len = rng.below(64);
         s.insert(pos, s.substr(from, len));
@@ -85,7 +94,8 @@ std::string mutate(std::string s, Rng& rng) {
 
 int main(int argc, char** argv) {
   size_t mutations = 20000;
-  uint64_t seed = 20260320;
+  std::optional<uint64_t> seed;
+  if (const char* env = std::getenv("VIZIR_FUZZ_SEED")) seed = std::strtoull(env, nullptr, 10);
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -118,7 +128,13 @@ int main(int argc, char** argv) {
   }
   for (const auto& c : corpus)
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(c.data()), c.size());
-  Rng rng{seed};
+  if (!seed)
+    seed = std::random_device{}() ^
+           static_cast<uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+  std::printf("scenario_fuzz_replay: seed %llu (reproduce with VIZIR_FUZZ_SEED=%llu)\n",
+              static_cast<unsigned long long>(*seed), static_cast<unsigned long long>(*seed));
+  std::fflush(stdout);
+  Rng rng{*seed};
   for (size_t i = 0; i < mutations; ++i) {
     const std::string m = mutate(corpus[rng.below(corpus.size())], rng);
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(m.data()), m.size());

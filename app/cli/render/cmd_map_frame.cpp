@@ -7,7 +7,7 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/render/qt_headless.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/util/errors.hpp"
 #include "ui/map/map_model.hpp"
@@ -22,9 +22,12 @@ int runMapFrame(const std::vector<std::string>& argv) {
   const Args args(argv, {"at-time", "size", "out", "lon"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli map-frame SCENARIO --out map.png (see --help)");
+  const std::string out = args.require("out");
+  RunFiles files;
+  files.input(args.positional()[0]);
+  files.output("out", out);
   const Mission mission = loadMission(args.positional()[0]);
   const QSize size = parseSize("size", args.value("size").value_or("1280x640"));
-  const std::string out = args.require("out");
   const double lon = args.number("lon", 0.0, -180.0, 180.0);
   auto result = ui::computeMission(mission);
   const double t = args.number("at-time", mission.routes.empty() ? 0.0 : mission.routes.front().start_s,
@@ -49,7 +52,8 @@ int runMapFrame(const std::vector<std::string>& argv) {
   QBuffer buffer(&png);
   buffer.open(QIODevice::WriteOnly);
   if (!img.save(&buffer, "PNG")) throw std::runtime_error("PNG encoding failed");
-  writeFileAtomic(out, png.toStdString());
+  files.write(out, png.toStdString());
+  files.commit();
   for (const std::string& e : result->errors) std::fprintf(stderr, "map-frame: %s\n", e.c_str());
   return 0;
 }

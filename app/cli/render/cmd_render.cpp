@@ -15,6 +15,9 @@
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/render/qt_headless.hpp"
 #include "core/guidance/guidance_plan.hpp"
+#include "core/io/run_files.hpp"
+#include "core/io/temp_registry.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/util/errors.hpp"
 #include "ui/render/overlay.hpp"
@@ -40,10 +43,14 @@ std::string framePath(const fs::path& dir, int k) {
 void finishFrame(QImage img, render::SceneState scene, std::string path) {
   render::paintOverlay(img, scene);
   const std::string tmp = path + ".tmp";
+  registerTemporary(tmp);
   QImageWriter writer(QString::fromStdString(tmp), "png");
   writer.setQuality(90);  // Qt maps PNG quality q to zlib level (100 - q) * 9 / 100 ~ 1
-  if (!writer.write(img)) throw std::runtime_error("cannot write " + tmp);
-  fs::rename(tmp, path);
+  const bool written = writer.write(img);
+  if (written) fs::rename(tmp, path);
+  else fs::remove(tmp);
+  unregisterTemporary(tmp);
+  if (!written) throw std::runtime_error("cannot write " + tmp);
 }
 
 // The mission's view (its "view" section, else the orbit view); --view KIND replaces the kind,
@@ -65,11 +72,17 @@ int runRender(const std::vector<std::string>& argv) {
   const Args args(argv, {"from", "to", "fps", "size", "view", "out", "video", "route"}, {"bench"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli render SCENARIO --out DIR (see --help)");
-  const Mission mission = loadMission(args.positional()[0]);
+  RunFiles files;
+  files.input(args.positional()[0]);
+  if (const auto video = args.value("video")) files.external("video", *video);
+  const Mission mission = loadMissionWithRoutes(args.positional()[0]);
   const double fps = args.number("fps", 25.0, 0.01, 240.0);
   const QSize size = parseSize("size", args.value("size").value_or("1280x720"));
   const render::ViewSettings view = viewFor(mission, args.value("view"));
   const fs::path out_dir = args.require("out");
+  if (out_dir.empty()) throw InputError("option --out: the folder name is empty");
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir))
+    throw InputError("option --out " + out_dir.string() + ": is a file, not a folder for the frames");
   const auto video = args.value("video");
   if (video && !haveFfmpeg())
     throw InputError("--video " + *video + ": ffmpeg is not installed (apt-get install ffmpeg); "
@@ -83,8 +96,12 @@ int runRender(const std::vector<std::string>& argv) {
   const double t0 = args.number("from", first, 0.0, 1e9);
   const double t1 = args.number("to", last, 0.0, 1e9);
   if (t1 < t0) throw InputError("--to must not be before --from");
-  const int frames = static_cast<int>(std::floor((t1 - t0) * fps + 1e-9)) + 1;
-  if (frames > 1000000) throw InputError("--fps/--from/--to: more than 10^6 frames");
+  const double frame_count = std::floor((t1 - t0) * fps + 1e-9) + 1.0;
+  if (frame_count > kMaxRenderFrames)
+    throw InputError("--fps/--from/--to: " + std::to_string(static_cast<long long>(frame_count)) +
+                     " frames, beyond the limit of " +
+                     std::to_string(static_cast<long long>(kMaxRenderFrames)) + " (README, Limits)");
+  const int frames = static_cast<int>(frame_count);
 
   auto app = makeHeadlessApplication();
   std::error_code ec;
@@ -127,8 +144,12 @@ int runRender(const std::vector<std::string>& argv) {
     const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(fps) +
                             " -i '" + (out_dir / "frame_%05d.png").string() +
                             "' -pix_fmt yuv420p -c:v libx264 '" + tmp + "'";
-    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("ffmpeg failed: " + cmd);
-    fs::rename(tmp, *video);
+    registerTemporary(tmp);
+    const bool encoded = std::system(cmd.c_str()) == 0;
+    if (encoded) fs::rename(tmp, *video);
+    else fs::remove(tmp);
+    unregisterTemporary(tmp);
+    if (!encoded) throw std::runtime_error("ffmpeg failed: " + cmd);
   }
   return 0;
 }

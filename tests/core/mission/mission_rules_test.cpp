@@ -220,6 +220,40 @@ const RuleCase kCases[] = {
      "/simulation/step_s", {"longer than the control period", "0.1"}},
     {"step_zero", [](auto& j) { j["simulation"] = {{"step_s", 0.0}}; }, "/simulation/step_s",
      {"> 0"}},
+    // work limits (core/mission/mission_limits.hpp, issue 12)
+    {"step_below_limit", [](auto& j) { j["simulation"] = {{"step_s", 1e-9}}; }, "/simulation/step_s",
+     {"below the limit of 0.0001 s", "1e-09"}},
+    {"period_below_limit",
+     [](auto& j) {
+       j["controller"]["period_s"] = 1e-6;
+       j["simulation"] = {{"step_s", 1e-6}};
+     },
+     "/controller/period_s", {"below the limit of 0.0001 s"}},
+    {"simulation_steps",  // 2e8 steps: the loop runs from the first start to the last end
+     [](auto& j) {
+       j["simulation"] = {{"step_s", 1e-4}};
+       ordered_json late = route(j, 0);
+       late["start_s"] = 20535.0;
+       j["routes"].push_back(late);
+     },
+     "/simulation/step_s", {"takes 2", "steps, beyond the limit of 100000000"}},
+    {"control_samples",  // 1e7 control periods kept: beyond 5e6
+     [](auto& j) {
+       j["controller"]["period_s"] = 1e-3;
+       j["simulation"] = {{"step_s", 1e-3}};
+       ordered_json late = route(j, 0);
+       late["start_s"] = 80000.0;
+       j["routes"].push_back(late);
+     },
+     "/controller/period_s", {"samples, beyond the limit of 5000000"}},
+    {"start_beyond_limit", [](auto& j) { route(j, 0)["start_s"] = 1e20; }, "/routes/0/start_s",
+     {"1e+20", "beyond the limit of 604800 s"}},
+    {"duration_subnormal", [](auto& j) { route(j, 0)["duration_s"] = 1e-320; },
+     "/routes/0/duration_s", {"1e-320", "outside the limits [0.5, 86400] s"}},
+    {"duration_beyond_limit", [](auto& j) { route(j, 0)["duration_s"] = 1e6; },
+     "/routes/0/duration_s", {"outside the limits"}},
+    {"zones_beyond_limit", [](auto& j) { j["camera"]["arrays"][0]["zones"] = 2000000000; },
+     "/camera/arrays/0/zones", {"beyond the limit of 1000"}},
     // routes: kinds and laws
     {"routes_not_array", [](auto& j) { j["routes"] = ordered_json::object(); }, "/routes",
      {"expected an array"}},

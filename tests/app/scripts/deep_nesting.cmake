@@ -1,0 +1,21 @@
+# A value nested 100,000 arrays deep (issue 12: it crashed check with a segfault) is refused with
+# exit status 2, naming the file and the line and column where the nesting passes the limit.
+#   cmake -DCLI=vizir-cli -DWORK=dir -P deep_nesting.cmake
+file(MAKE_DIRECTORY ${WORK})
+string(REPEAT "[" 100000 open)
+string(REPEAT "]" 100000 close)
+set(f ${WORK}/deep.json)
+file(WRITE ${f} "{\n  \"format\": \"vizir-scenario/1\",\n  \"ellipsoid\": ${open}0${close}\n}\n")
+foreach(cmd check guidance simulate)
+  execute_process(COMMAND ${CLI} ${cmd} ${f} --out ${WORK}/never.csv RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(cmd STREQUAL "check")
+    execute_process(COMMAND ${CLI} check ${f} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  endif()
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "deep\\.json: line 3, column 80: arrays and objects nested more than 64 deep")
+    message(FATAL_ERROR "${cmd}: exit ${rc}, stderr: ${err}")
+  endif()
+endforeach()
+if(EXISTS ${WORK}/never.csv)
+  message(FATAL_ERROR "an output was written")
+endif()
+message(STATUS "refused with exit 2 and the place")

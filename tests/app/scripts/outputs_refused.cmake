@@ -1,0 +1,60 @@
+# No data lost (issue 12): every output that would overwrite an input of the run or another output
+# of the run, an empty name, a directory, a missing or unwritable folder is refused with exit
+# status 2 and a message naming the option, and nothing is written: the scenario is unchanged
+# byte for byte and no temporary (*.tmp.*) is left behind. Runs on a COPY of the scenario.
+#   cmake -DCLI=vizir-cli -DSCENARIO=demo.json -DWORK=dir -P outputs_refused.cmake
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK}/sub)
+set(m ${WORK}/m.json)
+configure_file(${SCENARIO} ${m} COPYONLY)
+file(SHA256 ${m} original)
+file(CREATE_LINK ${m} ${WORK}/link.json SYMBOLIC)
+file(CREATE_LINK ${m} ${WORK}/hard.json)
+
+set(failures "")
+function(expect_refused regex)
+  execute_process(COMMAND ${CLI} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "${regex}")
+    set(failures "${failures}\n${ARGN}\n  exit ${rc}, stderr: ${err}  (expected 2 and '${regex}')" PARENT_SCOPE)
+  endif()
+endfunction()
+
+# an output that is an input
+expect_refused("option --out ${m}: is an input of this run" simulate ${m} --route 0 --out ${m})
+expect_refused("option --out ${m}: is an input of this run" guidance ${m} --out ${m})
+expect_refused("option --summary ${m}: is an input of this run" simulate ${m} --route 0 --out ${WORK}/s.csv --summary ${m})
+expect_refused("option --out ${WORK}/link.json: is an input of this run" guidance ${m} --out ${WORK}/link.json)
+expect_refused("option --out ${WORK}/hard.json: is an input of this run" guidance ${m} --out ${WORK}/hard.json)
+expect_refused("option --out ${WORK}/sub/../m.json: is an input of this run" represent ${m} --out ${WORK}/sub/../m.json)
+expect_refused("option --telemetry ${m}: is an input of this run" simulate ${m} --route 0 --out ${WORK}/s.csv --telemetry ${m})
+expect_refused("option --out ${m}: is an input of this run" imv-map ${m} --out ${m})
+expect_refused("option --out ${m}: is an input of this run" synth-telemetry ${m} --out ${m})
+# two outputs of one run in one file (existing or not, spelled differently)
+expect_refused("option --summary ${WORK}/x: is also the output of --out" simulate ${m} --route 0 --out ${WORK}/x --summary ${WORK}/x)
+expect_refused("option --summary ${WORK}/sub/../y.csv: is also the output of --out" simulate ${m} --route 0 --out ${WORK}/y.csv --summary ${WORK}/sub/../y.csv)
+expect_refused("is also the output of --out" simulate ${m} --monte-carlo 2 --out ${WORK}/r.csv --summary ${WORK}/r.csv)
+# names that cannot be written
+expect_refused("option --out: the file name is empty" guidance ${m} --out "")
+expect_refused("option --out ${WORK}/sub: is a directory" guidance ${m} --out ${WORK}/sub)
+expect_refused("option --out ${WORK}/missing/g.csv: the folder ${WORK}/missing does not exist" guidance ${m} --out ${WORK}/missing/g.csv)
+expect_refused("option --out ${m}/g.csv: ${m} is not a folder" guidance ${m} --out ${m}/g.csv)
+expect_refused("option --out: /proc/vizir_never.csv: cannot open for writing" guidance ${m} --out /proc/vizir_never.csv)
+expect_refused("option --summary: the file name is empty" simulate ${m} --route 0 --out ${WORK}/s.csv --summary "")
+# an input that is a directory
+expect_refused("${WORK}/sub: is a directory, not a file" check ${WORK}/sub)
+expect_refused("${WORK}/sub: is a directory, not a file" guidance ${WORK}/sub --out ${WORK}/g.csv)
+expect_refused("${WORK}/sub: is a directory, not a file" replay ${WORK}/sub --out ${WORK}/g.csv)
+expect_refused("${WORK}/sub: is a directory, not a file" mc-merge ${WORK}/sub --out ${WORK}/g.csv)
+
+file(SHA256 ${m} after)
+if(NOT after STREQUAL original)
+  set(failures "${failures}\nthe scenario ${m} was changed")
+endif()
+file(GLOB left ${WORK}/*.tmp.* ${WORK}/sub/*.tmp.* ${WORK}/x ${WORK}/y.csv ${WORK}/s.csv ${WORK}/g.csv ${WORK}/r.csv)
+if(left)
+  set(failures "${failures}\nfiles left behind: ${left}")
+endif()
+if(failures)
+  message(FATAL_ERROR "${failures}")
+endif()
+message(STATUS "every refused output said so (exit 2) and nothing was written")

@@ -16,6 +16,10 @@ constexpr double kMaxRouteStart_s = 7.0 * 86400.0;
 constexpr double kMinRouteDuration_s = 0.5;
 constexpr double kMaxRouteDuration_s = 86400.0;
 
+/// camera.focal_length_m at most 100 m and image_speed_mm_s at least 0.01 mm/s: a path route
+/// without duration_s is bounded by its length f / (V* 150 km), the span the ephemeris covers.
+constexpr double kMaxFocalLength_m = 100.0;
+constexpr double kMinImageSpeed_mm_s = 0.01;
 /// Strips of one area route (its width across the ground track over a strip's spacing).
 constexpr double kMaxAreaStrips = 1000.0;
 /// Compensation zones of one detector array (each is evaluated at every sample).

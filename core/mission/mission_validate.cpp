@@ -27,7 +27,8 @@
 //          period_s > 0.
 // disturb  inertia_error_kg_m2 finite and symmetric, inertia + error positive definite.
 // sim      step_s > 0 and <= controller.period_s; initial errors finite.
-// limits   (core/mission/mission_limits.hpp) zones <= kMaxArrayZones; step_s and period_s >=
+// limits   (core/mission/mission_limits.hpp) focal_length_m <= kMaxFocalLength_m,
+//          image_speed_mm_s >= kMinImageSpeed_mm_s; zones <= kMaxArrayZones; step_s and period_s >=
 //          kMinSimulationStep_s; start_s <= kMaxRouteStart_s; duration_s in [kMinRouteDuration_s,
 //          kMaxRouteDuration_s]; the closed loop over the routes' span within kMaxSimulationSteps
 //          steps and kMaxSimulationRows control periods.
@@ -192,7 +193,13 @@ void checkOrbit(Checker& c, const OrbitSpec& o) {
 void checkCamera(Checker& c, const CameraSpec& cam) {
   const std::string p = "/camera";
   c.positive(p + "/focal_length_m", cam.focal_length_m);
+  if (std::isfinite(cam.focal_length_m) && cam.focal_length_m > kMaxFocalLength_m)
+    c.add(p + "/focal_length_m", "focal length " + numberText(cam.focal_length_m) + " m is beyond the limit of " +
+                                     numberText(kMaxFocalLength_m) + " m (README, Limits)");
   c.positive(p + "/image_speed_mm_s", cam.image_speed_mm_s);
+  if (std::isfinite(cam.image_speed_mm_s) && cam.image_speed_mm_s > 0.0 && cam.image_speed_mm_s < kMinImageSpeed_mm_s)
+    c.add(p + "/image_speed_mm_s", "image speed " + numberText(cam.image_speed_mm_s) + " mm/s is below the limit of " +
+                                       numberText(kMinImageSpeed_mm_s) + " mm/s (README, Limits)");
   c.positive(p + "/pixel_um", cam.pixel_um);
   if (cam.tdi_stages < 1)
     c.add(p + "/tdi_stages", "must be >= 1, got " + std::to_string(cam.tdi_stages));

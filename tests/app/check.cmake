@@ -13,13 +13,22 @@ endfunction()
 
 add_test(NAME cli_check_demo COMMAND ${VIZIR_CLI} check ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
 set_tests_properties(cli_check_demo PROPERTIES PASS_REGULAR_EXPRESSION "^ok\n$" LABELS cli)
-foreach(valid demo everything minimal_sso seed002_fig5 demo_chase_view demo_free_view)
+foreach(valid demo everything seed002_fig5 demo_chase_view demo_free_view)
   add_test(NAME cli_check_valid_${valid}
            COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI}
                    "-DARGS=check;${VIZIR_TEST_DATA}/valid/${valid}.json" -DEXPECT_RC=0
                    "-DEXPECT_STDOUT=^ok\n$" -P ${VIZIR_EXPECT_EXIT})
   set_tests_properties(cli_check_valid_${valid} PROPERTIES LABELS cli)
 endforeach()
+
+# A mission without routes (minimal_sso.json) is a valid draft that loads (the GUI, imv-map and
+# map-frame take it), but check judges as guidance does: nothing to guide (README, Exit status).
+vizir_cli_expect(cli_check_no_route 2 "minimal_sso\\.json: /routes: the mission has no route to guide" check
+                 ${VIZIR_TEST_DATA}/valid/minimal_sso.json)
+vizir_cli_expect(cli_guidance_no_route 2 "minimal_sso\\.json: /routes: the mission has no route to guide" guidance
+                 ${VIZIR_TEST_DATA}/valid/minimal_sso.json --out ${CMAKE_CURRENT_BINARY_DIR}/never_no_route.csv)
+vizir_cli_expect(cli_imv_map_no_route 0 "" imv-map ${VIZIR_TEST_DATA}/valid/minimal_sso.json --grid-deg 2 --step-deg 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/imv_no_route.csv)
 
 add_test(NAME cli_check_help COMMAND ${VIZIR_CLI} check --help)
 set_tests_properties(cli_check_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: vizir-cli check SCENARIO" LABELS cli)

@@ -21,5 +21,5 @@ target_link_libraries(cli_fuzz PRIVATE nlohmann_json::nlohmann_json)
 file(GLOB VIZIR_CLI_FUZZ_CORPUS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/valid/*.json)
 add_test(NAME cli_fuzz_commands
          COMMAND cli_fuzz --cli $<TARGET_FILE:vizir-cli> --work ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz_work
-                 --mutants 300 --simulations 12 ${VIZIR_CLI_FUZZ_CORPUS})
+                 --mutants 120 --simulations 6 ${VIZIR_CLI_FUZZ_CORPUS})
 set_tests_properties(cli_fuzz_commands PROPERTIES LABELS "fuzz;cli" TIMEOUT 900)

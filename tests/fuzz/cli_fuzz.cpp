@@ -103,7 +103,22 @@ Json swappedType(Rng& rng) {
   }
 }
 
+/// Every number of `doc` (the leaves a numeric mutation changes).
+void numbers(Json& node, std::vector<Json*>& out) {
+  if (node.is_number()) out.push_back(&node);
+  if (node.is_object() || node.is_array())
+    for (Json& child : node) numbers(child, out);
+}
+
 void mutateTree(Json& doc, Rng& rng) {
+  std::vector<Json*> leaves;
+  numbers(doc, leaves);
+  if (!leaves.empty() && rng.chance(50)) {  // most mutants: one number changed, the file otherwise valid
+    Json& x = *leaves[rng.below(leaves.size())];
+    if (rng.chance(50)) x = extremeNumber(rng);
+    else x = x.get<double>() * std::pow(10.0, double(rng.below(25)) - 12.0);
+    return;
+  }
   Json* node = randomNode(doc, rng);
   switch (rng.below(7)) {
     case 0: *node = extremeNumber(rng); break;
@@ -172,7 +187,7 @@ std::string mutateText(std::string text, Rng& rng) {
 std::string mutant(const std::string& base, Rng& rng) {
   if (rng.chance(15)) return mutateText(base, rng);
   Json doc = Json::parse(base);
-  const int ops = 1 + static_cast<int>(rng.below(3));
+  const int ops = rng.chance(70) ? 1 : 2 + static_cast<int>(rng.below(2));
   for (int k = 0; k < ops; ++k) mutateTree(doc, rng);
   return doc.dump(2);
 }
@@ -211,6 +226,7 @@ struct Outcome {
 
 Outcome run(const std::vector<std::string>& argv, const fs::path& work, double timeout_s) {
   const fs::path out_file = work / "stdout.txt", err_file = work / "stderr.txt";
+  std::fflush(nullptr);  // the child's freopen would write our buffered output again
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::freopen(out_file.c_str(), "w", stdout);
@@ -257,6 +273,7 @@ int main(int argc, char** argv) {
   size_t mutants = 300, simulations = 12;
   double timeout_s = 600.0;
   std::optional<uint64_t> seed;
+  bool verbose = false;
   if (const char* env = std::getenv("VIZIR_FUZZ_SEED")) seed = std::strtoull(env, nullptr, 10);
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
@@ -268,6 +285,7 @@ int main(int argc, char** argv) {
     else if (a == "--simulations") simulations = std::strtoull(value().c_str(), nullptr, 10);
     else if (a == "--timeout-s") timeout_s = std::strtod(value().c_str(), nullptr);
     else if (a == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
+    else if (a == "--verbose") verbose = true;
     else inputs.push_back(a);
   }
   if (cli.empty() || work.empty() || inputs.empty()) {
@@ -323,6 +341,11 @@ int main(int argc, char** argv) {
     if (!expectClean(text, guidance, g)) continue;
     if (c.status == 2 && g.status != 2) fail(text, guidance, g, "check refused the file, guidance did not");
     guided_ok += g.status == 0;
+    if (verbose && c.status == 0 && g.status == 2) {
+      const fs::path kept = work / ("refused_" + std::to_string(i) + ".json");
+      std::ofstream(kept, std::ios::binary) << text;
+      std::printf("guidance refused %s: %.300s", kept.c_str(), g.err.c_str());
+    }
     if (c.status != 0 || g.status != 0 || simulated >= simulations || !smallSimulation(text, 2e6)) continue;
     ++simulated;
     const std::vector<std::string> simulate{cli, "simulate", scenario.string(), "--out", (work / "sim.csv").string(),

@@ -34,12 +34,12 @@ expect_refused("option --summary ${WORK}/x: is also the output of --out" simulat
 expect_refused("option --summary ${WORK}/sub/../y.csv: is also the output of --out" simulate ${m} --route 0 --out ${WORK}/y.csv --summary ${WORK}/sub/../y.csv)
 expect_refused("is also the output of --out" simulate ${m} --monte-carlo 2 --out ${WORK}/r.csv --summary ${WORK}/r.csv)
 # names that cannot be written
-expect_refused("option --out: the file name is empty" guidance ${m} --out "")
+expect_refused("option --out: the file name is empty" guidance ${m} --out=)
 expect_refused("option --out ${WORK}/sub: is a directory" guidance ${m} --out ${WORK}/sub)
 expect_refused("option --out ${WORK}/missing/g.csv: the folder ${WORK}/missing does not exist" guidance ${m} --out ${WORK}/missing/g.csv)
 expect_refused("option --out ${m}/g.csv: ${m} is not a folder" guidance ${m} --out ${m}/g.csv)
 expect_refused("option --out: /proc/vizir_never.csv: cannot open for writing" guidance ${m} --out /proc/vizir_never.csv)
-expect_refused("option --summary: the file name is empty" simulate ${m} --route 0 --out ${WORK}/s.csv --summary "")
+expect_refused("option --summary: the file name is empty" simulate ${m} --route 0 --out ${WORK}/s.csv --summary=)
 # an input that is a directory
 expect_refused("${WORK}/sub: is a directory, not a file" check ${WORK}/sub)
 expect_refused("${WORK}/sub: is a directory, not a file" guidance ${WORK}/sub --out ${WORK}/g.csv)

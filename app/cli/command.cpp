@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <iostream>
 #include <unistd.h>
 
 #include "core/mission/mission_limits.hpp"
@@ -24,6 +26,51 @@ void checkOutputRows(double rows, const std::string& option, const std::string& 
 }
 
 bool stderrIsTerminal() { return ::isatty(2) == 1; }
+
+namespace {
+
+void printHelp(std::ostream& os) {
+  os << "usage: vizir-cli SUBCOMMAND SCENARIO [options]\n"
+        "       vizir-cli SUBCOMMAND --help\n\n"
+        "Headless batch tool of Vizir, attitude guidance for scanning Earth-observation "
+        "satellites.\n\nsubcommands:\n";
+  for (const auto& [name, c] : commandRegistry())
+    os << "  " << name << std::string(name.size() < 12 ? 12 - name.size() : 1, ' ') << c.summary
+       << "\n";
+  os << "\nexit status: 0 done, 2 bad input (message on stderr, nothing written), "
+        "1 internal failure (README: Exit status, outputs and limits)\n";
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printHelp(std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  auto& reg = commandRegistry();
+  auto it = reg.find(args[0]);
+  if (it == reg.end()) {
+    std::cerr << "vizir-cli: unknown subcommand '" << args[0] << "'\n";
+    printHelp(std::cerr);
+    return 2;
+  }
+  std::vector<std::string> rest(args.begin() + 1, args.end());
+  for (const auto& a : rest)
+    if (a == "--help" || a == "-h") {
+      std::cout << it->second.usage;
+      return 0;
+    }
+  try {
+    return it->second.run(rest);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vizir-cli " << args[0] << ": internal failure: " << e.what() << "\n";
+    return 1;
+  }
+}
 
 Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& value_options,
            const std::set<std::string>& flag_options) {

@@ -55,6 +55,11 @@ struct CommandRegistration {
 /// makes N rows, beyond the limit of kMaxOutputRows (README, Limits)" when `rows` exceeds it.
 void checkOutputRows(double rows, const std::string& option, const std::string& what);
 
+/// vizir-cli's whole command line after the program name: help, dispatch to the subcommand, and
+/// the exit status: 0 done, 2 bad input (InputError: its message on stderr), 1 internal failure
+/// (any other exception, "internal failure: ..."). main() is this; the command fuzzer calls it.
+int runCli(const std::vector<std::string>& args);
+
 /// True when stderr is a terminal (progress is shown only then).
 bool stderrIsTerminal();
 

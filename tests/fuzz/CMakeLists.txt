@@ -14,12 +14,13 @@ if(VIZIR_FUZZ)
   target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
-# Mutation fuzz of the commands (check, guidance, simulate) through the vizir-cli binary: a fresh
-# seed each run, printed (VIZIR_FUZZ_SEED=S reproduces it); no crash, hang or exit 1.
+# Mutation fuzz of the commands (check, guidance, simulate) through vizir-cli's runCli, one forked
+# child per run: a fresh seed each run, printed (VIZIR_FUZZ_SEED=S reproduces it); no crash, hang
+# or exit 1.
 add_executable(cli_fuzz cli_fuzz.cpp)
-target_link_libraries(cli_fuzz PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cli_fuzz PRIVATE vizir_cli_commands vizir_core)
 file(GLOB VIZIR_CLI_FUZZ_CORPUS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/valid/*.json)
 add_test(NAME cli_fuzz_commands
-         COMMAND cli_fuzz --cli $<TARGET_FILE:vizir-cli> --work ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz_work
-                 --mutants 120 --simulations 6 ${VIZIR_CLI_FUZZ_CORPUS})
+         COMMAND cli_fuzz --work ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz_work --mutants 200 --simulations 8
+                 ${VIZIR_CLI_FUZZ_CORPUS})
 set_tests_properties(cli_fuzz_commands PROPERTIES LABELS "fuzz;cli" TIMEOUT 900)

@@ -1,7 +1,9 @@
 // Mutation fuzz of the commands that read a scenario (issue 12): mutants of valid scenarios go
-// through `vizir-cli check`, `guidance` and `simulate` as a user would run them (subprocesses,
-// the very binary), and every run must end by itself (a per-run timeout: a hang detector, not a
-// timing assertion) with status 0, or 2 with a message on stderr: never 1, never a signal.
+// through `vizir-cli check`, `guidance` and `simulate` as a user would run them: vizir-cli's own
+// runCli (app/cli/command.hpp: the dispatch, the subcommands and the exit-status mapping of
+// main) in a forked child per run, so a crash is a signal and shared state cannot leak between
+// runs. Every run must end by itself (a per-run timeout: a hang detector, not a timing
+// assertion) with status 0, or 2 with a message on stderr: never 1, never a signal.
 // Also: what check refuses, guidance refuses too (one judgement).
 //
 // Mutations: numeric extremes (1e20, 1e-320, -0, huge integers, 1e308), numbers scaled by 10^k,
@@ -10,8 +12,8 @@
 // A fresh seed each run, printed; VIZIR_FUZZ_SEED=S (or --seed S) reproduces a run. A failing
 // mutant is kept as WORK/failure_K.json with its command.
 //
-// Usage: cli_fuzz --cli VIZIR_CLI --work DIR [--mutants N] [--simulations M] [--seed S]
-//                 [--timeout-s T] SCENARIO.json...
+// Usage: cli_fuzz --work DIR [--mutants N] [--simulations M] [--seed S] [--timeout-s T]
+//                 [--verbose] SCENARIO.json...
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,6 +31,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "app/cli/command.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -231,11 +235,9 @@ Outcome run(const std::vector<std::string>& argv, const fs::path& work, double t
   if (pid == 0) {
     std::freopen(out_file.c_str(), "w", stdout);
     std::freopen(err_file.c_str(), "w", stderr);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    std::_Exit(127);
+    const int rc = vizir::cli::runCli(std::vector<std::string>(argv.begin() + 1, argv.end()));
+    std::fflush(nullptr);
+    std::_Exit(rc);
   }
   Outcome o;
   const auto start = std::chrono::steady_clock::now();
@@ -268,7 +270,7 @@ std::string describe(const Outcome& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string cli;
+  const std::string cli = "vizir-cli";
   fs::path work;
   size_t mutants = 300, simulations = 12;
   double timeout_s = 600.0;
@@ -279,8 +281,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
-    if (a == "--cli") cli = value();
-    else if (a == "--work") work = value();
+    if (a == "--work") work = value();
     else if (a == "--mutants") mutants = std::strtoull(value().c_str(), nullptr, 10);
     else if (a == "--simulations") simulations = std::strtoull(value().c_str(), nullptr, 10);
     else if (a == "--timeout-s") timeout_s = std::strtod(value().c_str(), nullptr);
@@ -288,9 +289,9 @@ int main(int argc, char** argv) {
     else if (a == "--verbose") verbose = true;
     else inputs.push_back(a);
   }
-  if (cli.empty() || work.empty() || inputs.empty()) {
-    std::fprintf(stderr, "usage: cli_fuzz --cli VIZIR_CLI --work DIR [--mutants N] [--simulations M] "
-                         "[--seed S] [--timeout-s T] SCENARIO.json...\n");
+  if (work.empty() || inputs.empty()) {
+    std::fprintf(stderr, "usage: cli_fuzz --work DIR [--mutants N] [--simulations M] [--seed S] "
+                         "[--timeout-s T] [--verbose] SCENARIO.json...\n");
     return 2;
   }
   if (!seed) seed = std::random_device{}() ^ static_cast<uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());

@@ -12,7 +12,7 @@ vizir_cli_expect(cli_replay_aem_earth 0 "attitude: 13 samples, period 0.5 s" rep
 vizir_cli_expect(cli_replay_oem_and_aem 0 "attitude: 13 samples" replay
                  ${VIZIR_CCSDS}/OEMExample5.txt --attitude ${VIZIR_CCSDS}/AEMExample04.txt
                  --step 3600 --out ${VIZIR_TM_OUT}/both_replay.csv)
-vizir_cli_expect(cli_replay_too_many_rows 2 "output rows from t = 0.* give a larger --step" replay
+vizir_cli_expect(cli_replay_too_many_rows 2 "option --step: the replay from t = 0.* rows, beyond the limit of 10000000" replay
                  ${VIZIR_CCSDS}/OEMExample5.txt --attitude ${VIZIR_CCSDS}/AEMExample04.txt
                  --out ${VIZIR_TM_OUT}/never.csv)
 vizir_cli_expect(cli_replay_mars_oem 2 "OEMExample1\\.txt:10: CENTER_NAME = MARS BARYCENTER: unsupported centre body"

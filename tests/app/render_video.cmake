@@ -5,6 +5,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   return()
 endif()
 file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})  # an output in a missing folder is refused (README, Exit status)
 execute_process(COMMAND ${VIZIR_CLI} render ${MISSION} --from 560 --to 561 --fps 10 --size 160x96
                         --out ${WORK}/frames --video ${WORK}/out.mp4
                 RESULT_VARIABLE rc ERROR_VARIABLE err)

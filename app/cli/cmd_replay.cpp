@@ -5,6 +5,7 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/telemetry_input.hpp"
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
 #include "core/telemetry/replay_run.hpp"
@@ -24,9 +25,15 @@ int runReplay(const std::vector<std::string>& argv) {
   const Args args(argv, {"out", "step", "scenario", "smooth", "max-gap-s", "attitude"}, {});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli replay TELEMETRY --out replay.csv (see --help)");
+  RunFiles files;  // every input and the output declared before any computation
+  files.input(args.positional()[0]);
+  for (const char* in : {"attitude", "scenario"})
+    if (args.has(in)) files.input(args.require(in));
   ReplayRunOptions o;
   o.telemetry_path = args.positional()[0];
   if (args.has("attitude")) o.attitude_path = args.require("attitude");
+  const std::string out_path = args.value("out").value_or("replay.csv");
+  files.output("out", out_path);
   if (args.has("scenario")) {
     const Mission mission = loadMission(args.require("scenario"));
     o.epoch_utc = missionEpochUtc(mission);
@@ -38,8 +45,9 @@ int runReplay(const std::vector<std::string>& argv) {
   o.replay.smooth = smooth == "auto";
   if (args.has("max-gap-s")) o.replay.max_gap_s = args.number("max-gap-s", 0.0, 1e-6, 1e9);
   if (args.has("step")) o.step_s = args.number("step", 1.0, 1e-4, 86400.0);
-  o.out_path = args.value("out").value_or("replay.csv");
+  o.out = &files.stream(out_path);
   const ReplayRunReport report = vizir::runReplay(o);
+  files.commit();
   printSummary("position", report.position);
   printSummary("attitude", report.attitude);
   const size_t shown = std::min<size_t>(report.events.size(), 200);

@@ -51,6 +51,15 @@ struct CommandRegistration {
   explicit CommandRegistration(Command c) { commandRegistry()[c.name] = std::move(c); }
 };
 
+/// Work limit of an output (core/mission/mission_limits.hpp): InputError "option --OPTION: WHAT
+/// makes N rows, beyond the limit of kMaxOutputRows (README, Limits)" when `rows` exceeds it.
+void checkOutputRows(double rows, const std::string& option, const std::string& what);
+
+/// vizir-cli's whole command line after the program name: help, dispatch to the subcommand, and
+/// the exit status: 0 done, 2 bad input (InputError: its message on stderr), 1 internal failure
+/// (any other exception, "internal failure: ..."). main() is this; the command fuzzer calls it.
+int runCli(const std::vector<std::string>& args);
+
 /// True when stderr is a terminal (progress is shown only then).
 bool stderrIsTerminal();
 

@@ -1,8 +1,11 @@
 #include "core/telemetry/replay_run.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <ostream>
 
 #include "core/io/atomic_file.hpp"
+#include "core/mission/mission_limits.hpp"
 #include "core/telemetry/attitude_frame.hpp"
 #include "core/telemetry/replay_csv.hpp"
 #include "core/telemetry/telemetry_file.hpp"
@@ -22,24 +25,28 @@ ReplayRunReport runReplay(const ReplayRunOptions& o) {
   for (const ReplayBlockSummary* s : {&replay.positionSummary(), &replay.attitudeSummary()})
     if (s->samples && s->period_s > 0.0) period = std::min(period == 1.0 ? s->period_s : period, s->period_s);
   const double step = o.step_s.value_or(period);
-  const double rows = (replay.t1_s() - replay.t0_s()) / step;
-  if (rows > 2e7)
-    throw InputError("replay: " + std::to_string(static_cast<long long>(rows)) +
-                     " output rows from t = " + std::to_string(replay.t0_s()) + " to " +
-                     std::to_string(replay.t1_s()) + " s; give a larger --step");
+  const double rows = (replay.t1_s() - replay.t0_s()) / step + 1.0;
+  if (!(rows <= kMaxOutputRows))
+    throw InputError("option --step: the replay from t = " + std::to_string(replay.t0_s()) + " to " +
+                     std::to_string(replay.t1_s()) + " s every " + std::to_string(step) + " s makes " +
+                     std::to_string(static_cast<long long>(std::min(rows, 9e18))) +
+                     " rows, beyond the limit of " +
+                     std::to_string(static_cast<long long>(kMaxOutputRows)) + " (README, Limits)");
   ReplayRunReport report;
-  AtomicOutputFile out(o.out_path);
-  writeCsvHeader(out.stream(), replayCsvColumns());
+  std::optional<AtomicOutputFile> file;
+  if (!o.out) file.emplace(o.out_path);
+  std::ostream& out = o.out ? *o.out : file->stream();
+  writeCsvHeader(out, replayCsvColumns());
   std::optional<MissionClock> clock;
   if (replay.epochUtc()) clock.emplace(*replay.epochUtc());
   CsvRow row;  // one buffer for every row
   for (double t : outputTimes(replay.t0_s(), replay.t1_s(), step)) {
     row.clear();
     appendReplayCsvRow(row, replay.at(t), clock ? &*clock : nullptr);
-    writeCsvRow(out.stream(), row);
+    writeCsvRow(out, row);
     ++report.rows;
   }
-  out.commit();
+  if (file) file->commit();
   report.position = replay.positionSummary();
   report.attitude = replay.attitudeSummary();
   report.events = replay.events();

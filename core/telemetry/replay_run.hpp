@@ -5,6 +5,7 @@
 // (replay_csv.hpp) at every step over the replay's span. Throws InputError as the CLI reports it.
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +29,8 @@ struct ReplayRunOptions {
   std::string mount_hint = "give --scenario S (the mission the file belongs to)";
   ReplayOptions replay = denseOutput();  ///< with the Sun and Moon tabulated (sky_table)
   std::optional<double> step_s;  ///< default: the shortest block period, at most 1 s
-  std::string out_path = "replay.csv";
+  std::string out_path = "replay.csv";  ///< written atomically when `out` is not given
+  std::ostream* out = nullptr;  ///< the caller's stream (the CLI's RunFiles temporary; it commits)
 };
 
 struct ReplayRunReport {

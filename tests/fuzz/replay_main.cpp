@@ -1,8 +1,8 @@
 // Fuzz smoke test for the ordinary build (no libFuzzer): feeds the fuzz target every file under
 // the given directories, then N seeded mutations of them (bit flips, truncations, byte
-// insertions and deletions, JSON/CCSDS-token and number substitutions). The seed is fresh each
-// run (printed first), or --seed S, or the environment's VIZIR_FUZZ_SEED: the same seed
-// replays the same mutations on every platform.
+// insertions and deletions, JSON/CCSDS-token and number substitutions, nesting past the depth
+// limit). The seed is fresh each run (printed first), or --seed S, or the environment's
+// VIZIR_FUZZ_SEED: the same seed replays the same mutations on every platform.
 // Usage: *_fuzz_replay [--mutations N] [--seed S] DIR_OR_FILE...
 #include <algorithm>
 #include <cstdint>
@@ -55,7 +55,7 @@ std::string mutate(std::string s, Rng& rng) {
   const int steps = 1 + static_cast<int>(rng.below(4));
   for (int k = 0; k < steps; ++k) {
     const size_t pos = rng.below(s.size() + 1);
-    switch (rng.below(7)) {
+    switch (rng.below(8)) {
       case 0:  // bit flip
         if (!s.empty()) s[std::min(pos, s.size() - 1)] ^= static_cast<char>(1u << rng.below(8));
         break;
@@ -77,6 +77,11 @@ std::string mutate(std::string s, Rng& rng) {
         const size_t e = s.find_first_not_of("-+.eE0123456789", b);
         s.replace(b, (e == std::string::npos ? s.size() : e) - b,
                   kTokens[rng.below(sizeof kTokens / sizeof *kTokens)]);
+        break;
+      }
+      case 6: {  // nesting: 63 deep (accepted), 65 or 100000 (past the depth limit)
+        const size_t depth = rng.below(2) ? 65 : (rng.below(2) ? 63 : 100000);
+        s.insert(pos, std::string(depth, '[') + "0" + std::string(rng.below(2) ? depth : depth / 2, ']'));
         break;
       }
       default: {  // duplicate a chunk elsewhere

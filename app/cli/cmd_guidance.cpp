@@ -2,11 +2,13 @@
 #include <iostream>
 
 #include "app/cli/command.hpp"
+#include "app/cli/plan_report.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "core/guidance/guidance_csv.hpp"
 #include "core/guidance/guidance_plan.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/planning/plan_output.hpp"
 #include "core/telemetry/aem.hpp"
 #include "core/telemetry/oem.hpp"
 #include "app/cli/telemetry_input.hpp"
@@ -38,29 +40,30 @@ std::string ccsdsText(const GuidancePlan& plan, const Mission& mission, double s
 }
 
 int runGuidance(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "step", "route", "format"}, {});
+  const Args args(argv, {"out", "step", "route", "format"}, {"keep-going"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli guidance SCENARIO --out guidance.csv (see --help)");
-  const Mission mission = loadMission(args.positional()[0]);
-  const double step = args.number("step", 0.1, 1e-4, 3600.0);
+  const std::string file = args.positional()[0];
+  const Mission mission = loadMission(file);
+  const double step = args.number("step", kDefaultGuidanceStep_s, 1e-4, 3600.0);
   const std::string out_path = args.value("out").value_or("guidance.csv");
-  GuidanceOptions options;
-  options.only_route = args.optionalInteger("route", 0, 1 << 20);
+  PlanningOptions options;
+  options.guidance.only_route = args.optionalInteger("route", 0, 1 << 20);
+  options.simulate = false;
   const std::string format = args.value("format").value_or("csv");
   if (format != "csv" && format != "aem" && format != "oem")
     throw InputError("--format: expected csv, aem or oem, got '" + format + "'");
   const Progress progress = terminalProgress("guidance");
-  const auto plan = GuidancePlan::compute(mission, options, progress);
+  const MissionPlan computed = computeMissionPlan(mission, options, progress);
+  reportPlan(computed, file, args.has("keep-going"), "guidance");
+  const auto& plan = computed.plan;
   if (format != "csv") {
     writeFileAtomic(out_path, ccsdsText(*plan, mission, step, format));
     endProgress();
     return 0;
   }
   AtomicOutputFile out(out_path);
-  writeCsvHeader(out.stream(), guidanceCsvColumns());
-  for (const RouteGuidance& route : plan->routes())
-    for (double t : outputTimes(route.t0_s, route.t1_s, step))
-      writeCsvRow(out.stream(), guidanceCsvRow(plan->sample(route, t), plan->environment().camera()));
+  writeGuidanceCsv(out.stream(), *plan, step);
   out.commit();
   endProgress();
   return 0;
@@ -69,15 +72,20 @@ int runGuidance(const std::vector<std::string>& argv) {
 const CommandRegistration kGuidance{Command{
     "guidance", "guidance laws for every route: attitude, rate, acceleration (CSV)",
     "usage: vizir-cli guidance SCENARIO [--out guidance.csv] [--step S] [--route N]\n"
-    "                          [--format csv|aem|oem]\n\n"
+    "                          [--format csv|aem|oem] [--keep-going]\n\n"
     "Computes each route's guidance law (track: zero_pitch, alignment, optimal; orthodromic:\n"
     "route_following, optimal; curve,\n"
     "area, stereo: route_following) and the slews between consecutive routes, legs, strips\n"
     "and looks (rows with route = -1), and writes one row every S seconds (default 0.1) of\n"
     "each stretch in time order, with the columns of interfaces.md (t_s, route, r/v ECEF, q_cam_from_ecef,\n"
     "q_cam_from_eci, w_cam_eci, eps_cam_eci, target lat/lon/h) followed by ours (README).\n"
-    "--route N computes route N only. A route that cannot be imaged (out of reach, sight line\n"
-    "off the Earth) is reported with its time, exit status 2, and no file is written.\n"
+    "Routes may be listed in any order: the `route` column is the file's index, the rows follow\n"
+    "the start times; routes overlapping in time are refused naming both.\n"
+    "--route N computes route N only. A route without an answer (out of reach, sight line off\n"
+    "the Earth, a torque or rate the actuators cannot give) is reported with the file, /routes/N\n"
+    "and its time; every such route is listed, exit status 2, and no file is written. With\n"
+    "--keep-going each is a warning on stderr instead and every other route is written (exit 0).\n"
+    "A curve route bending beyond 000 eq 12's estimate is a warning, not a refusal.\n"
     "--format aem writes the camera attitude q_cam_from_eci as a CCSDS AEM (REF_FRAME_A GCRF,\n"
     "REF_FRAME_B INSTRUMENT_1 = the camera, A2B, one segment per route; `vizir-cli replay\n"
     "--scenario M.json` reads it back as the body through camera.mount_quat_cam_from_body);\n"

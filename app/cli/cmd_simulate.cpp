@@ -4,11 +4,13 @@
 #include <iostream>
 
 #include "app/cli/command.hpp"
+#include "app/cli/plan_report.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/simulate_mc.hpp"
 #include "core/guidance/guidance_plan.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/planning/plan_output.hpp"
 #include "core/simulation/sim_csv.hpp"
 #include "core/simulation/route_simulation.hpp"
 #include "core/simulation/sim_summary.hpp"
@@ -44,10 +46,11 @@ std::string simCcsdsText(const std::vector<RouteSimulation>& sims, const Mission
 }
 
 int runSimulate(const std::vector<std::string>& argv) {
-  const Args args(argv, simulateValueOptions(), {"sign-flips"});
+  const Args args(argv, simulateValueOptions(), {"sign-flips", "keep-going"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli simulate SCENARIO --out sim.csv (see --help)");
-  const Mission mission = loadMission(args.positional()[0]);
+  const std::string file = args.positional()[0];
+  const Mission mission = loadMission(file);
   GuidanceOptions goptions;
   goptions.only_route = args.optionalInteger("route", 0, 1 << 20);
   const std::string format = args.value("format").value_or("csv");
@@ -61,22 +64,17 @@ int runSimulate(const std::vector<std::string>& argv) {
   std::optional<SynthOptions> synth;
   if (args.has("telemetry")) synth = synthOptionsFromArgs(args);
 
-  SimulationOptions options;
-  if (args.has("step")) options.output_step_s = args.number("step", 0.0, 1e-4, 3600.0);
+  PlanningOptions options;
+  options.guidance = goptions;
+  if (args.has("step")) options.simulation.output_step_s = args.number("step", 0.0, 1e-4, 3600.0);
   const std::string out_path = args.value("out").value_or("sim.csv");
   const Progress progress = terminalProgress("simulate");
-  const auto plan = GuidancePlan::compute(mission, goptions, progress);
-  std::vector<RouteSimulation> sims;
-  try {
-    sims = simulatePlan(mission, *plan, options, progress);
-  } catch (const NoSolutionError&) {
-    throw;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    if (options.output_step_s && what.find("output step") != std::string::npos)
-      throw InputError("option --step: " + what);
-    throw;
-  }
+  MissionPlan computed = computeMissionPlan(mission, options, progress);
+  if (options.simulation.output_step_s && computed.simulation_error.find("output step") != std::string::npos)
+    computed.simulation_error = "option --step: " + computed.simulation_error;
+  reportPlan(computed, file, args.has("keep-going"), "simulate");
+  const auto& plan = computed.plan;
+  const std::vector<RouteSimulation>& sims = computed.simulation;
   // Every file is written complete before any is renamed into place; the main output is last.
   std::string tm_text;
   if (synth) {
@@ -87,13 +85,11 @@ int runSimulate(const std::vector<std::string>& argv) {
   }
   AtomicOutputFile out(out_path);
   if (format == "csv") {
-    writeCsvHeader(out.stream(), simCsvColumns());
-    for (const RouteSimulation& s : sims)
-      for (const SimRow& row : s.rows) writeCsvRow(out.stream(), simCsvRow(row, plan->environment().camera()));
+    writeSimCsv(out.stream(), *plan, sims);
   } else {
     out.stream() << simCcsdsText(sims, mission, format);
   }
-  if (const auto summary = args.value("summary")) writeFileAtomic(*summary, simulationSummaryJson(sims).dump(2) + "\n");
+  if (const auto summary = args.value("summary")) writeFileAtomic(*summary, simSummaryText(sims));
   if (synth) writeFileAtomic(args.require("telemetry"), tm_text);
   out.commit();
   endProgress();
@@ -103,7 +99,7 @@ int runSimulate(const std::vector<std::string>& argv) {
 const CommandRegistration kSimulate{Command{
     "simulate", "closed-loop attitude simulation along the guidance (CSV, summary JSON, Monte Carlo)",
     "usage: vizir-cli simulate SCENARIO [--out sim.csv] [--step S] [--route N]\n"
-    "                          [--summary summary.json] [--format csv|aem|oem]\n"
+    "                          [--summary summary.json] [--format csv|aem|oem] [--keep-going]\n"
     "                          [--telemetry tm.csv [--period-s P] [--noise-position-m 5]\n"
     "                           [--noise-velocity-m-s 0.05] [--noise-attitude-arcsec 10]\n"
     "                           [--gaps FROM:TO,...] [--seed S] [--sign-flips]]\n"
@@ -114,7 +110,10 @@ const CommandRegistration kSimulate{Command{
     "start to the last route's end through the slews between routes, from\n"
     "simulation.initial_*_error at the start (--route N: that route alone, from its start).\n"
     "Before running, the torque each route's guidance needs is checked\n"
-    "against the actuators: a route they can never follow is an error (exit 2) naming the time.\n"
+    "against the actuators (and its rate against spacecraft.max_rate_deg_s): a route they can\n"
+    "never follow has no answer, like one out of reach. Every route without an answer is listed\n"
+    "(file, /routes/N, time) with exit 2 and nothing written; with --keep-going each is a\n"
+    "warning and the loop runs through the others (exit 0).\n"
     "sim.csv has the columns of guidance.csv with the simulated attitude (route -1 on slews),\n"
     "then torques, disturbances, wheel momentum, pointing (geodesic distance on the ellipsoid)\n"
     "and IMV errors (README). --step S: output every S\n"

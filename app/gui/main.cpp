@@ -9,6 +9,9 @@
 // it beside the simulation. --show-3d raises the 3D view's dock first; --screenshot-3d saves the 3D view's own frame.
 // --bench-3d: plays the mission in the 3D view (at --size, default 1280x720) for SECONDS of
 // wall time and prints the frames per second (bench_3d.cpp).
+// --export DIR: batch; computes as --screenshot does and writes DIR/guidance.csv, sim.csv and
+// summary.json from that computation (export_files.hpp), then exits (after the screenshots, if
+// asked too).
 // Batch runs without a display use the project's osmesa platform (OpenGL for the 3D view).
 #include <QApplication>
 #include <QDockWidget>
@@ -26,6 +29,8 @@
 
 #include "ui/dialogs/user_prompts.hpp"
 #include "app/gui/bench_3d.hpp"
+#include "app/gui/export_files.hpp"
+#include "ui/worker/compute_controller.hpp"
 #include "ui/main_window/main_window.hpp"
 #include "ui/render/headless_platform.hpp"
 #include "ui/telemetry/telemetry_feature.hpp"
@@ -77,7 +82,7 @@ std::optional<QSize> parseSize(const QString& s) {
 
 bool batchRequested(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
-    for (const char* opt : {"--screenshot", "--screenshot-3d", "--bench-3d"})
+    for (const char* opt : {"--screenshot", "--screenshot-3d", "--bench-3d", "--export"})
       if (std::strncmp(argv[i], opt, std::strlen(opt)) == 0) return true;
   return false;
 }
@@ -121,7 +126,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption telemetryOpt(QStringLiteral("telemetry"),
                                         QStringLiteral("Open a telemetry file (CSV, OEM, AEM) beside the mission."),
                                         QStringLiteral("FILE"));
-  parser.addOptions({shotOpt, timeOpt, sizeOpt, show3dOpt, shot3dOpt, bench3dOpt, telemetryOpt});
+  const QCommandLineOption exportOpt(
+      QStringLiteral("export"),
+      QStringLiteral("Write DIR/guidance.csv, DIR/sim.csv and DIR/summary.json from the window's "
+                     "computation (as vizir-cli guidance and simulate --step 0.5 --summary) and exit."),
+      QStringLiteral("DIR"));
+  parser.addOptions({shotOpt, timeOpt, sizeOpt, show3dOpt, shot3dOpt, bench3dOpt, telemetryOpt, exportOpt});
   if (!parser.parse(QApplication::arguments())) {
     printErr(QStringLiteral("vizir: ") + parser.errorText());
     return kExitBadInput;
@@ -159,7 +169,11 @@ int main(int argc, char** argv) {
     const QSize benchSize = parser.isSet(sizeOpt) ? *size : QSize(1280, 720);
     return vizir::gui::runBench3d(pos.first(), seconds, benchSize, atTime);
   }
-  const bool batch = parser.isSet(shotOpt) || parser.isSet(shot3dOpt);
+  const bool batch = parser.isSet(shotOpt) || parser.isSet(shot3dOpt) || parser.isSet(exportOpt);
+  if (parser.isSet(exportOpt) && pos.size() != 1) {
+    printErr(QStringLiteral("vizir: --export DIR needs one mission file"));
+    return kExitBadInput;
+  }
 
   vizir::ui::MainWindowOptions opts;
   // A screenshot must not depend on (or change) the user's saved layout and recovery files.
@@ -175,6 +189,11 @@ int main(int argc, char** argv) {
   }
   // A screenshot shows the computed routes: compute here, before the picture, not in the worker.
   if (batch && !pos.isEmpty()) w.computeNow();
+  if (parser.isSet(exportOpt)) {
+    const int status = vizir::gui::exportComputation(w.computation()->result(), pos.first(),
+                                                     parser.value(exportOpt));
+    if (status != 0 || (!parser.isSet(shotOpt) && !parser.isSet(shot3dOpt))) return status;
+  }
   if (atTime) w.setMissionTime(atTime);
   if (parser.isSet(telemetryOpt)) {
     vizir::ui::TelemetryFeature* tm = w.telemetry();

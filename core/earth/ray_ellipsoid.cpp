@@ -9,9 +9,9 @@ namespace vizir {
 RayIntersection intersectRay(const Ellipsoid& earth, const Eigen::Vector3d& o,
                              const Eigen::Vector3d& d, double height_m) {
   const double dn = d.norm();
-  if (!(dn > 0.0) || !std::isfinite(dn)) throw InputError("ray: zero or non-finite direction");
+  if (!(dn > 0.0) || !std::isfinite(dn)) throw InputError("the line of sight has no direction (the attitude is not finite)");
   const double a = earth.a_m() + height_m, b = earth.b_m() + height_m;
-  if (!(b > 0.0)) throw InputError("ray: height below the ellipsoid's centre");
+  if (!(b > 0.0)) throw InputError("the route height puts the ground below the Earth's centre");
   const Eigen::Vector3d scale(1.0 / a, 1.0 / a, 1.0 / b);
   const Eigen::Vector3d os = o.cwiseProduct(scale);
   const Eigen::Vector3d du = d / dn;                  // unit direction in ECEF: l is the range

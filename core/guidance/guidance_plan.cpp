@@ -25,7 +25,7 @@ constexpr double kDefaultTrackDuration_s = 60.0;
 
 std::string routeLabel(const Mission& m, int k) {
   const std::string& name = m.routes[k].name;
-  return "route " + std::to_string(k) + (name.empty() ? "" : " ('" + name + "')");
+  return "/routes/" + std::to_string(k) + (name.empty() ? "" : " ('" + name + "')");
 }
 
 // Upper bound of a path route's duration: ds/dt >= V* h / f with h >= 150 km (the lowest
@@ -128,6 +128,23 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
 std::shared_ptr<const GuidancePlan> GuidancePlan::compute(const Mission& mission,
                                                           const GuidanceOptions& options,
                                                           const Progress& progress) {
+  std::vector<RouteFailure> failures;
+  auto plan = computeEach(mission, options, progress, failures);
+  if (failures.empty()) return plan;
+  std::string msg;
+  bool no_solution = true;
+  for (const RouteFailure& f : failures) {
+    msg += (msg.empty() ? "" : "\n") + f.message;
+    no_solution = no_solution && f.no_solution;
+  }
+  if (no_solution) throw NoSolutionError(msg);
+  throw InputError(msg);
+}
+
+std::shared_ptr<const GuidancePlan> GuidancePlan::computeEach(const Mission& mission,
+                                                              const GuidanceOptions& options,
+                                                              const Progress& progress,
+                                                              std::vector<RouteFailure>& failures) {
   auto plan = std::shared_ptr<GuidancePlan>(new GuidancePlan());
   if (mission.routes.empty()) throw InputError("/routes: the mission has no route to guide");
   if (options.only_route && (*options.only_route < 0 ||
@@ -136,32 +153,49 @@ std::shared_ptr<const GuidancePlan> GuidancePlan::compute(const Mission& mission
                      std::to_string(mission.routes.size()) + " routes");
   const Ellipsoid earth = Ellipsoid::fromKind(mission.ellipsoid);
   double t0 = 1e300, t1 = -1e300;
-  for (const RouteSpec& r : mission.routes) {
-    t0 = std::min(t0, r.start_s);
-    t1 = std::max(t1, routeEndBound_s(mission, earth, r));
+  auto wanted = [&options](int k) {
+    return (!options.only_route || *options.only_route == k) &&
+           std::find(options.left_out.begin(), options.left_out.end(), k) == options.left_out.end();
+  };
+  for (int k = 0; k < static_cast<int>(mission.routes.size()); ++k) {
+    if (!wanted(k)) continue;
+    t0 = std::min(t0, mission.routes[k].start_s);
+    t1 = std::max(t1, routeEndBound_s(mission, earth, mission.routes[k]));
   }
+  failures.clear();
+  if (t0 > t1) return nullptr;  // every route left out
   plan->env_ = std::make_unique<GuidanceEnvironment>(mission, std::max(0.0, t0 - 120.0), t1 + 120.0);
   const int n = static_cast<int>(mission.routes.size());
   const SegmentContext ctx{mission, *plan->env_, options.node_step_s, SlewLimits::fromMission(mission)};
   std::vector<std::vector<RouteGuidance>> built;
   for (int k = 0; k < n; ++k) {
-    if (options.only_route && *options.only_route != k) continue;
+    if (!wanted(k)) continue;
     progress(double(k) / n, "guidance of " + routeLabel(mission, k));
     try {
-      if (isSegmentedRoute(mission.routes[k]))
-        built.push_back(buildSegmentedRoute(ctx, k));
-      else
-        built.push_back({buildRoute(mission, *plan->env_, k, options.node_step_s)});
+      std::vector<RouteGuidance> route =
+          isSegmentedRoute(mission.routes[k])
+              ? buildSegmentedRoute(ctx, k)
+              : std::vector<RouteGuidance>{buildRoute(mission, *plan->env_, k, options.node_step_s)};
+      if (options.check_stretch)
+        for (const RouteGuidance& g : route)
+          if (g.route_index >= 0) options.check_stretch(*plan, g);
+      built.push_back(std::move(route));
     } catch (const NoSolutionError& e) {
-      throw NoSolutionError(routeLabel(mission, k) + ": " + e.what());
+      failures.push_back({k, routeLabel(mission, k) + ": " + e.what(), true});
     } catch (const Cancelled&) {
       throw;
     } catch (const InputError& e) {
-      throw InputError(routeLabel(mission, k) + ": " + e.what());
+      failures.push_back({k, routeLabel(mission, k) + ": " + e.what(), false});
     }
   }
-  plan->routes_ = joinRoutesWithSlews(ctx, std::move(built), [&](int k) { return routeLabel(mission, k); });
+  plan->routes_ = built.empty() ? std::vector<RouteGuidance>{}
+                                : joinRoutesWithSlews(ctx, std::move(built),
+                                                      [&](int k) { return routeLabel(mission, k); },
+                                                      &failures);
+  std::sort(failures.begin(), failures.end(),
+            [](const RouteFailure& a, const RouteFailure& b) { return a.route_index < b.route_index; });
   progress(1.0, "guidance done");
+  if (plan->routes_.empty()) return nullptr;
   return plan;
 }
 

@@ -3,8 +3,10 @@
 // guidance.csv) at any time. Immutable once computed; safe to sample from several threads.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/earth/ellipsoid.hpp"
@@ -51,19 +53,48 @@ struct RouteGuidance {
   /// Curve routes: max geodesic curvature and the limit of 000 eq 12 (checked before computing).
   double max_curvature_1_m = 0.0;
   double curvature_limit_1_m = 0.0;
+  /// What the user should know but does not refuse the route (e.g. 000 eq 12 exceeded: the
+  /// seed's rough estimate of routes that can certainly be imaged), in a user's words.
+  std::vector<std::string> warnings;
+};
+
+class GuidancePlan;
+
+/// A route without an answer: its index in the file and the message, which names `/routes/N`,
+/// the time where it applies and the reason.
+struct RouteFailure {
+  int route_index = 0;
+  std::string message;
+  bool no_solution = true;  ///< geometry/dynamics without an answer (else bad input)
 };
 
 struct GuidanceOptions {
   std::optional<int> only_route;  ///< compute one route only
+  std::vector<int> left_out;      ///< routes not to compute (the caller says why: the window's invalid routes)
   double node_step_s = 0.5;       ///< spacing of the exact law evaluations
+  /// Called on every stretch of a route once it is built (on the plan being built, whose
+  /// environment is set); throwing NoSolutionError refuses the route (core/planning: what the
+  /// actuators cannot follow).
+  std::function<void(const GuidancePlan&, const RouteGuidance&)> check_stretch;
 };
 
 class GuidancePlan {
  public:
-  /// Throws InputError / NoSolutionError naming the route and the time; Cancelled on cancel.
+  /// Throws InputError / NoSolutionError listing every route without an answer (one line each,
+  /// naming `/routes/N` and the time); Cancelled on cancel.
   static std::shared_ptr<const GuidancePlan> compute(const Mission& mission,
                                                      const GuidanceOptions& options = {},
                                                      const Progress& progress = {});
+
+  /// Each route stands alone: every route with an answer, in time order and joined by slews; each
+  /// one without (its own geometry, an overlap with an earlier route, no slew to it in time) in
+  /// `failures`, in file order. Null when no route has an answer. Throws InputError only for the
+  /// mission as a whole (no route, a bad only_route, an orbit that cannot be propagated), and
+  /// Cancelled.
+  static std::shared_ptr<const GuidancePlan> computeEach(const Mission& mission,
+                                                         const GuidanceOptions& options,
+                                                         const Progress& progress,
+                                                         std::vector<RouteFailure>& failures);
 
   /// A plan from routes built by the caller on `env` (tests, curves not in the scenario format):
   /// the plan takes ownership of env, which the routes' laws may reference.

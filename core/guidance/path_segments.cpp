@@ -125,34 +125,54 @@ std::vector<RouteGuidance> buildCurve(const SegmentContext& ctx, int k) {
   const double limit = routeCurvatureLimit_1_m(m.camera.focal_length_m,
                                                m.camera.image_speed_mm_s * 1e-3, rho,
                                                ctx.limits.max_torque_N_m, ctx.limits.inertia_kg_m2);
-  const CurvatureReport report = checkRouteCurvature(*curve, ctx.env.ellipsoid(), limit);
+  // Eq 12 is, in the seed's words, a rough estimate that defines a class of routes that can
+  // certainly be imaged: beyond it the route is warned about, not refused (what refuses it is
+  // the torque and rate its guidance needs, core/planning).
+  const CurvatureReport report = routeCurvature(*curve, ctx.env.ellipsoid());
   RouteGuidance rg = buildPathSegment(ctx, k, curve, spec.start_s, spec.duration_s.value_or(1e9));
   rg.max_curvature_1_m = report.max_curvature_1_m;
   rg.curvature_limit_1_m = limit;
+  if (report.max_curvature_1_m > limit) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "the route bends more than 000 eq 12's estimate of what can certainly be imaged: "
+        << "curvature " << report.max_curvature_1_m << " 1/m at lat " << report.at.lat_rad * kRadToDeg
+        << " deg, lon " << report.at.lon_rad * kRadToDeg << " deg (" << report.at_arc_length_m
+        << " m along it), limit " << limit << " 1/m";
+    rg.warnings.push_back(msg.str());
+  }
   return {rg};
 }
 
 std::vector<RouteGuidance> joinRoutesWithSlews(const SegmentContext& ctx,
                                                std::vector<std::vector<RouteGuidance>> routes,
-                                               const std::function<std::string(int)>& label) {
-  std::sort(routes.begin(), routes.end(),
-            [](const auto& a, const auto& b) { return a.front().t0_s < b.front().t0_s; });
+                                               const std::function<std::string(int)>& label,
+                                               std::vector<RouteFailure>* failures) {
+  std::stable_sort(routes.begin(), routes.end(),
+                   [](const auto& a, const auto& b) { return a.front().t0_s < b.front().t0_s; });
   std::vector<RouteGuidance> out;
   for (auto& r : routes) {
     if (!out.empty()) {
       const RouteGuidance& last = out.back();
       const RouteGuidance& next = r.front();
       const std::string names = label(last.route_index) + " and " + label(next.route_index);
+      std::string problem;
       if (next.t0_s <= last.t1_s) {
         std::ostringstream msg;
-        msg << names << " overlap: the first ends at t = " << last.t1_s
+        msg << names << " overlap in time: the first ends at t = " << last.t1_s
             << " s, the second starts at t = " << next.t0_s << " s";
-        throw InputError(msg.str());
+        problem = msg.str();
+      } else {
+        try {
+          out.push_back(buildSlew(ctx, last, next));
+        } catch (const InputError& e) {
+          problem = "no slew between " + names + ": " + e.what();
+        }
       }
-      try {
-        out.push_back(buildSlew(ctx, last, next));
-      } catch (const InputError& e) {
-        throw InputError("slew between " + names + ": " + e.what());
+      if (!problem.empty()) {
+        if (!failures) throw InputError(problem);
+        failures->push_back({next.route_index, label(next.route_index) + ": " + problem, false});
+        continue;
       }
     }
     for (auto& seg : r) out.push_back(std::move(seg));

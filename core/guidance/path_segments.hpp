@@ -48,12 +48,15 @@ std::vector<RouteGuidance> buildCurve(const SegmentContext& ctx, int route_index
 /// Whether the route is built here (else by guidance_plan.cpp's buildRoute).
 bool isSegmentedRoute(const RouteSpec& spec);
 std::vector<RouteGuidance> buildSegmentedRoute(const SegmentContext& ctx, int route_index);
-/// All routes' entries (one list per route, each in time order) flattened in time order with a
-/// slew between consecutive routes. InputError when two routes overlap in time or a gap is too
-/// short for its slew (with the missing time), naming the routes by `label`.
+/// All routes' entries (one list per route, each in time order) flattened in time order (of
+/// their starts, whatever the file's order) with a slew between consecutive routes. When two
+/// routes overlap in time or a gap is too short for its slew (with the missing time): InputError
+/// naming both routes by `label`, or with `failures`, the later route is left out and recorded
+/// there and the next one is joined to the last kept.
 std::vector<RouteGuidance> joinRoutesWithSlews(const SegmentContext& ctx,
                                                std::vector<std::vector<RouteGuidance>> routes,
-                                               const std::function<std::string(int)>& label);
+                                               const std::function<std::string(int)>& label,
+                                               std::vector<RouteFailure>* failures = nullptr);
 
 /// Latest time such a route may need the environment for.
 double segmentedRouteEndBound_s(const RouteSpec& spec, double path_bound_s);

@@ -35,8 +35,9 @@
 //          longitude in [-180, 360); no point equal to the previous one (longitudes compared
 //          modulo 360, any longitude at a pole); height_m in [-1000, 20000]. area: strip_overlap
 //          in [0, 1). stereo: target_deg a valid point, convergence_deg in (0, 90).
-//          Routes are in strictly increasing start_s order and, where both have duration_s, a
-//          route starts no earlier than any earlier route ends (the message names both).
+//          Routes may be listed in any order (interfaces.md, extensions); where both spans are
+//          known (duration_s, or a track's default 60 s), two routes must not overlap in time:
+//          the message is at the later one's start_s and names both pointers.
 // view     (optional) distance_m > 0, and for an orbit view (eye at distance_m from the Earth's
 //          centre) > 6378137 m; azimuth_deg finite; elevation_deg in [-90, 90], a chase view's
 //          in (-90, 90) (at +-90 it would look along its up, the radius); fov_deg and
@@ -46,6 +47,7 @@
 // Not checked here (needs the orbit geometry): an orthodromic/curve duration_s longer than the
 // route's length allows; that is the route builder's error.
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Dense>
 
@@ -301,7 +303,7 @@ std::string aRoute(RouteKind k) {
 }
 
 std::string routeLabel(const std::vector<RouteSpec>& routes, size_t i) {
-  return "route " + std::to_string(i) + (routes[i].name.empty() ? "" : " (\"" + routes[i].name + "\")");
+  return childPath("/routes", i) + (routes[i].name.empty() ? "" : " (\"" + routes[i].name + "\")");
 }
 
 /// Messages at the point itself (".../points_deg/0: latitude 91 ..."); true when both are in range.
@@ -366,30 +368,31 @@ void checkRoute(Checker& c, const std::string& p, const RouteSpec& r, size_t n_a
   }
 }
 
+// A route's span when the file fixes it (duration_s, or a track's default), else nullopt: the
+// path routes' ends are computed by the guidance, which refuses overlaps itself.
+std::optional<double> knownEnd_s(const RouteSpec& r) {
+  if (r.duration_s) return r.start_s + *r.duration_s;
+  if (r.kind == RouteKind::Track) return r.start_s + 60.0;
+  return std::nullopt;
+}
+
 void checkRoutes(Checker& c, const std::vector<RouteSpec>& routes, size_t n_arrays) {
+  for (size_t i = 0; i < routes.size(); ++i) checkRoute(c, childPath("/routes", i), routes[i], n_arrays);
   for (size_t i = 0; i < routes.size(); ++i) {
-    const std::string p = childPath("/routes", i);
-    checkRoute(c, p, routes[i], n_arrays);
-    if (i == 0 || !std::isfinite(routes[i].start_s)) continue;
-    const RouteSpec& prev = routes[i - 1];
-    if (std::isfinite(prev.start_s) && !(routes[i].start_s > prev.start_s)) {
-      c.add(p + "/start_s", routeLabel(routes, i) + " starts at " + numberText(routes[i].start_s) +
-                                " s, not after " + routeLabel(routes, i - 1) + " (" +
-                                numberText(prev.start_s) + " s): routes must be in increasing "
-                                "start_s order");
-      continue;
-    }
-    if (!routes[i].duration_s) continue;
-    for (size_t j = 0; j < i; ++j) {
-      if (!routes[j].duration_s) continue;
-      const double end_s = routes[j].start_s + *routes[j].duration_s;
-      if (std::isfinite(end_s) && routes[i].start_s < end_s) {
-        c.add(p + "/start_s", routeLabel(routes, i) + " starts at " +
-                                  numberText(routes[i].start_s) + " s, before " +
-                                  routeLabel(routes, j) + " ends at " + numberText(end_s) +
-                                  " s: routes overlap");
-        break;
-      }
+    const auto end_i = knownEnd_s(routes[i]);
+    if (!end_i || !std::isfinite(routes[i].start_s) || !std::isfinite(*end_i)) continue;
+    for (size_t j = 0; j < routes.size(); ++j) {
+      if (j == i) continue;
+      const auto end_j = knownEnd_s(routes[j]);
+      if (!end_j || !std::isfinite(routes[j].start_s) || !std::isfinite(*end_j)) continue;
+      // Reported once, at the route that starts later (the later in the file on a tie).
+      const bool later = routes[i].start_s > routes[j].start_s ||
+                         (routes[i].start_s == routes[j].start_s && i > j);
+      if (!later || routes[i].start_s >= *end_j) continue;
+      c.add(childPath("/routes", i) + "/start_s",
+            routeLabel(routes, i) + " starts at " + numberText(routes[i].start_s) + " s, before " +
+                routeLabel(routes, j) + " ends at " + numberText(*end_j) + " s: routes overlap in time");
+      break;
     }
   }
 }

@@ -1,6 +1,7 @@
 #include "core/orbit/numerical_ephemeris.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <cmath>
 #include <string>
 
@@ -34,7 +35,13 @@ NumericalEphemeris::NumericalEphemeris(const StateEci& s0, const GravityJ2& grav
   node_dt_ = o.step_s * o.node_stride;
   k_min_ = std::min(0L, static_cast<long>(std::floor((t0_s - o.margin_s) / node_dt_)));
   const long k_max = std::max(1L, static_cast<long>(std::ceil((t1_s + o.margin_s) / node_dt_)));
-  if (k_max - k_min_ > 50'000'000L) throw InputError("numerical ephemeris: span too long");
+  if (k_max - k_min_ > 50'000'000L) {
+    std::ostringstream msg;
+    msg << "the orbit would have to be propagated from t = " << t0_s << " s to t = " << t1_s
+        << " s, too far from the epoch (more than " << 50'000'000L * node_dt_
+        << " s): bring the routes' start_s closer to the epoch";
+    throw InputError(msg.str());
+  }
   nodes_.resize(static_cast<size_t>(k_max - k_min_ + 1));
   auto store = [&](long k, const Rv& y) {
     StateEci& n = nodes_[static_cast<size_t>(k - k_min_)];

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/disturbance/disturbance_model.hpp"
+#include "core/earth/constants.hpp"
 #include "core/disturbance/gravity_gradient.hpp"
 #include "core/dynamics/eigen_spec.hpp"
 #include "core/dynamics/reaction_wheels.hpp"
@@ -107,7 +108,10 @@ RouteAnalysis analyseRoute(const Mission& mission, const GuidancePlan& plan, con
       out.peak_torque_t_s = t;
       out.peak_required_torque_N_m = peak;
     }
-    out.max_reference_rate_rad_s = std::max(out.max_reference_rate_rad_s, w.norm());
+    if (w.norm() > out.max_reference_rate_rad_s) {
+      out.max_reference_rate_rad_s = w.norm();
+      out.max_reference_rate_t_s = t;
+    }
   }
   out.max_unmodelled_torque_N_m =
       m_max + act.dead_band_N_m + Eigen::Vector3d::Constant(max_hold_rate * period);
@@ -135,14 +139,26 @@ RouteAnalysis analyseRoute(const Mission& mission, const GuidancePlan& plan, con
   return out;
 }
 
-void checkActuatorsCanFollow(const RouteAnalysis& a, const RouteGuidance& route) {
-  if (a.peak_torque_ratio <= 1.0) return;
+std::string actuatorShortfall(const RouteAnalysis& a, std::optional<double> max_rate_deg_s) {
   std::ostringstream msg;
-  msg << "route " << route.route_index << (route.name.empty() ? "" : " ('" + route.name + "')")
-      << ": at t = " << a.peak_torque_t_s << " s the guidance needs " << a.peak_required_torque_N_m
-      << " N m from one actuator, beyond its limit of " << a.torque_limit_N_m
-      << " N m: the actuators can never follow this route";
-  throw NoSolutionError(msg.str());
+  if (a.peak_torque_ratio > 1.0) {
+    msg << "at t = " << a.peak_torque_t_s << " s the guidance needs " << a.peak_required_torque_N_m
+        << " N m from one actuator, beyond its limit of " << a.torque_limit_N_m
+        << " N m: the actuators can never follow this route";
+  } else if (max_rate_deg_s && a.max_reference_rate_rad_s * kRadToDeg > *max_rate_deg_s) {
+    msg << "at t = " << a.max_reference_rate_t_s << " s the guidance turns at "
+        << a.max_reference_rate_rad_s * kRadToDeg << " deg/s, beyond spacecraft.max_rate_deg_s = "
+        << *max_rate_deg_s << ": the spacecraft cannot follow this route";
+  }
+  return msg.str();
+}
+
+void checkActuatorsCanFollow(const RouteAnalysis& a, const RouteGuidance& route,
+                             std::optional<double> max_rate_deg_s) {
+  const std::string why = actuatorShortfall(a, max_rate_deg_s);
+  if (why.empty()) return;
+  throw NoSolutionError("/routes/" + std::to_string(route.route_index) +
+                        (route.name.empty() ? "" : " ('" + route.name + "')") + ": " + why);
 }
 
 }  // namespace vizir

@@ -21,6 +21,8 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -36,6 +38,7 @@ struct RouteAnalysis {
   Eigen::Vector3d max_unmodelled_torque_N_m = Eigen::Vector3d::Zero();  ///< M_max per body axis
   ErrorBounds bounds;
   double max_reference_rate_rad_s = 0.0;  ///< |w_cam_eci| of the guidance
+  double max_reference_rate_t_s = 0.0;    ///< where it is reached
   double max_range_m = 0.0;
   double pointing_error_estimate_m = 0.0;
   ImvErrorEstimate imv_error_estimate;
@@ -51,7 +54,13 @@ struct RouteAnalysis {
 /// Sweeps the route every controller.period_s (InputError on bad gains or inertia).
 RouteAnalysis analyseRoute(const Mission& mission, const GuidancePlan& plan, const RouteGuidance& route);
 
-/// Throws NoSolutionError naming the route and the time when peak_torque_ratio > 1.
-void checkActuatorsCanFollow(const RouteAnalysis& analysis, const RouteGuidance& route);
+/// What the actuators cannot do along the route, in a user's words with the time: the torque
+/// (peak_torque_ratio > 1) or, when the spacecraft has max_rate_deg_s, the reference rate beyond
+/// it. Empty when they can follow it.
+std::string actuatorShortfall(const RouteAnalysis& analysis, std::optional<double> max_rate_deg_s);
+
+/// Throws NoSolutionError naming the route (/routes/N) with actuatorShortfall() when not empty.
+void checkActuatorsCanFollow(const RouteAnalysis& analysis, const RouteGuidance& route,
+                             std::optional<double> max_rate_deg_s = std::nullopt);
 
 }  // namespace vizir

@@ -125,7 +125,7 @@ std::vector<RouteSimulation> simulateStretches(const Mission& mission, const Gui
     s.t1_s = r.t1_s;
     if (s.slew()) continue;
     s.analysis = analyseRoute(mission, plan, r);
-    if (options.check_actuators) checkActuatorsCanFollow(s.analysis, r);
+    if (options.check_actuators) checkActuatorsCanFollow(s.analysis, r, mission.spacecraft.max_rate_deg_s);
   }
 
   const Eigen::Quaterniond q_cam_from_body = cameraFromBody(mission.camera);

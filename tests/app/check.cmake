@@ -48,7 +48,7 @@ set(VIZIR_MALFORMED
   "bad_epoch|/epoch_utc: .2026-03-32T10:00:00Z. is not a valid UTC time"
   "too_few_points|/routes/1/points_deg: an orthodromic route needs at least 2 points, got 1"
   "step_above_period|/simulation/step_s: step 0.5 s is longer than the control period"
-  "overlapping_routes|/routes/1/start_s: route 1 .* before route 0 .* ends at 615 s: routes overlap"
+  "overlapping_routes|/routes/1/start_s: /routes/1 .* before /routes/0 .* ends at 615 s: routes overlap"
   "reference_array|/routes/0/reference_array: array index 5 is not in camera.arrays"
   "unknown_ellipsoid|/ellipsoid: unknown ellipsoid .grs80."
   "wrong_format|/format: unsupported format .vizir-scenario/2."

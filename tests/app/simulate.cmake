@@ -30,7 +30,7 @@ set_tests_properties(cli_simulate_help PROPERTIES PASS_REGULAR_EXPRESSION "usage
 
 vizir_cli_expect(cli_simulate_unstable_gains 2 "unstable with controller.period_s = 0.1 s" simulate
                  ${VIZIR_SIM_DATA}/unstable_gains.json --out ${VIZIR_SIM_WORK}/never.csv)
-vizir_cli_expect(cli_simulate_weak_actuator 2 "route 0 .*: at t = [0-9.]+ s the guidance needs .* N m .*can never follow this route"
+vizir_cli_expect(cli_simulate_weak_actuator 2 "weak_actuator.json: /routes/0 .*: at t = [0-9.]+ s the guidance needs .* N m .*can never follow this route"
                  simulate ${VIZIR_SIM_DATA}/weak_actuator.json --route 0 --out ${VIZIR_SIM_WORK}/never.csv)
 vizir_cli_expect(cli_simulate_step_above_period 2 "/simulation/step_s: step 0.2 s is longer than the control period"
                  simulate ${VIZIR_SIM_DATA}/step_above_period.json --out ${VIZIR_SIM_WORK}/never.csv)

@@ -18,6 +18,12 @@ foreach(src ${VIZIR_UI_TEST_SOURCES})
                        TIMEOUT 120)
 endforeach()
 
+# The planner's day compares the window's export with vizir-cli's files.
+if(TARGET vizir-cli)
+  add_dependencies(ui_planner_day_test vizir-cli)
+  target_compile_definitions(ui_planner_day_test PRIVATE VIZIR_CLI="$<TARGET_FILE:vizir-cli>")
+endif()
+
 # The 3D view needs OpenGL: its test runs on the project's osmesa platform; its placeholder
 # case runs again on offscreen (no OpenGL).
 list(TRANSFORM VIZIR_UI_TEST_ENV REPLACE "^QT_QPA_PLATFORM=offscreen$" "QT_QPA_PLATFORM=osmesa"
@@ -45,7 +51,11 @@ if(TARGET vizir)
            COMMAND ${CMAKE_COMMAND} -DVIZIR=$<TARGET_FILE:vizir>
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/screenshot_bad -P
                    ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_bad_mission_test.cmake)
-  set_tests_properties(ui.screenshot ui.screenshot_bad_mission PROPERTIES LABELS ui
+  add_test(NAME ui.export_equals_cli
+           COMMAND ${CMAKE_COMMAND} -DVIZIR=$<TARGET_FILE:vizir> -DVIZIR_CLI=$<TARGET_FILE:vizir-cli>
+                   -DMISSION=${VIZIR_DEMO_MISSION} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/export_test.cmake)
+  set_tests_properties(ui.screenshot ui.screenshot_bad_mission ui.export_equals_cli PROPERTIES LABELS ui
                        ENVIRONMENT "${VIZIR_UI_TEST_ENV}" TIMEOUT 120)
 
   # Issue 6 item 10: the main window's screenshot on a real X server (Xvfb, xcb) and on the

@@ -171,16 +171,16 @@ class GuidanceWorkerTest : public QObject {
     QVERIFY(results.wait(60000));
     const ComputeResultPtr r = c.result();
     QVERIFY(!r->routes[1].guidance);
-    QVERIFY2(QString::fromStdString(r->routes[1].error).startsWith(QStringLiteral("route 1 ('orthodromic')")),
+    QVERIFY2(QString::fromStdString(r->routes[1].error).startsWith(QStringLiteral("/routes/1 ('orthodromic')")),
              r->routes[1].error.c_str());
     QVERIFY(r->routes[0].guidance && r->routes[2].guidance);
     QCOMPARE(r->errors.size(), size_t(1));
     bool logged = false;
-    for (const auto& args : messages) logged |= args.first().toString().startsWith(QStringLiteral("route 1"));
+    for (const auto& args : messages) logged |= args.first().toString().contains(QStringLiteral("/routes/1"));
     QVERIFY(logged);
   }
 
-  void invalidMissionReportsTheValidatorsMessages() {
+  void anInvalidRouteIsMarkedTheOthersStayComputed() {
     MissionDocument doc;
     ComputeController c(&doc);
     c.setAutoCompute(false);
@@ -192,8 +192,16 @@ class GuidanceWorkerTest : public QObject {
     QVERIFY(results.wait(60000));
     const auto expected = validateMission(m, "mission");
     QVERIFY(!expected.empty());
-    QCOMPARE(c.result()->errors, expected);
-    QVERIFY(c.result()->routes.empty());
+    // Issue 14: an unfinished route (one point) is marked with the validator's message; the
+    // others, the ground track and the span stay.
+    const ComputeResultPtr r = c.result();
+    QCOMPARE(std::vector<std::string>(r->errors.begin(), r->errors.begin() + expected.size()), expected);
+    QCOMPARE(r->routes.size(), m.routes.size());
+    QVERIFY(!r->routes[1].guidance);
+    QVERIFY2(QString::fromStdString(r->routes[1].error).startsWith(QStringLiteral("/routes/1/points_deg: ")),
+             r->routes[1].error.c_str());
+    QVERIFY(r->routes[0].guidance && r->routes[0].simulation && r->routes[2].guidance && r->routes[2].simulation);
+    QVERIFY(r->ground_track.size() > 10 && r->span_t0_s < m.routes[0].start_s && r->span_t1_s > m.routes[2].start_s);
   }
 
   void destructionAbortsAndWaits() {

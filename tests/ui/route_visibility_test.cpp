@@ -17,7 +17,7 @@
 #include "ui/map/map_painter.hpp"
 #include "ui/map/map_route_editor.hpp"
 #include "ui/map/map_widget.hpp"
-#include "ui/map/route_visibility.hpp"
+#include "core/planning/route_visibility.hpp"
 #include "ui/worker/compute_controller.hpp"
 
 using namespace vizir;

@@ -29,7 +29,8 @@ ImvField imvFieldAt(const ComputeResult& r, double t_s, int cellsPerArray) {
   f.route = r.routeAt(t_s);
   if (f.route < 0) return f;
   const RouteOutcome& o = r.routes[f.route];
-  const GuidanceSample s = o.plan->sample(*o.guidance, t_s);
+  const GuidanceSample s = o.sampleAt(t_s);
+  const RouteGuidance& stretch = *o.stretchAt(t_s)->guidance;
   const CameraPose pose{s.ecef.r_m, s.ecef.v_m_s, s.q_cam_from_ecef.toRotationMatrix(),
                         s.w_cam_ecef_rad_s};
   const Camera& cam = o.plan->environment().camera();
@@ -46,7 +47,7 @@ ImvField imvFieldAt(const ComputeResult& r, double t_s, int cellsPerArray) {
       ImvCell c;
       c.x_mm = fp.x_m * 1e3;
       c.z_mm = fp.z_m * 1e3;
-      if (const auto v = imvAt(earth, pose, fp, cam.focal_length_m, o.guidance->height_m)) {
+      if (const auto v = imvAt(earth, pose, fp, cam.focal_length_m, stretch.height_m)) {
         c.valid = true;
         const double dvx = v->vx_m_s - cam.image_speed_m_s;
         c.dvx_mm_s = dvx * 1e3;

@@ -145,7 +145,7 @@ void ImvMapsView::updateMarker() {
     return;
   }
   const RouteOutcome& o = result_->routes[static_cast<size_t>(k)];
-  const GuidanceSample s = o.plan->sample(*o.guidance, t_s_);
+  const GuidanceSample s = o.sampleAt(t_s_);
   canvas_->setMarker(std::pair{s.angles.pitch_rad * kRadToDeg, s.angles.roll_rad * kRadToDeg});
 }
 

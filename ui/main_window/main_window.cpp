@@ -568,10 +568,15 @@ void MainWindow::createComputation() {
   connect(compute_, &ComputeController::resultChanged, this, [this](const ComputeResultPtr& r) {
     mapModel_->setResult(r);
     routePanel_->setResult(r);
+    summary_->setResult(r);
     plots_->setResult(r);
     imv_->setResult(r);
     time_->setSpan(r->span_t0_s, r->span_t1_s);
-    if (!missionTime_ && !r->mission.routes.empty()) time_->setTime(r->mission.routes.front().start_s);
+    if (!missionTime_ && !r->mission.routes.empty()) {  // the earliest route: routes may be in any order
+      double first = r->mission.routes.front().start_s;
+      for (const RouteSpec& s : r->mission.routes) first = std::min(first, s.start_s);
+      time_->setTime(first);
+    }
     log(tr("Computed %1 routes, %2 problems").arg(r->routes.size()).arg(r->errors.size()));
   });
   connect(time_, &TimeSource::timeChanged, this, [this](double t) {

@@ -1,5 +1,7 @@
 #include "ui/map/map_model.hpp"
 
+#include "core/planning/route_start.hpp"
+
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
@@ -90,7 +92,7 @@ void MapModel::updateInstant() {
   active_ = result_->routeAt(t_s_);
   if (active_ >= 0) {
     const RouteOutcome& o = result_->routes[active_];
-    footprint_ = footprintAt(*o.plan, o.plan->sample(*o.guidance, t_s_), o.guidance->height_m);
+    footprint_ = footprintAt(*o.plan, o.sampleAt(t_s_), o.stretchAt(t_s_)->guidance->height_m);
   }
 }
 
@@ -124,6 +126,16 @@ void MapModel::updateCurvature(int route) {
   const double t0 = result_ ? result_->span_t0_s : 0.0, t1 = result_ ? result_->span_t1_s : 0.0;
   for (int k = route < 0 ? 0 : route; k < (route < 0 ? n : std::min(n, route + 1)); ++k)
     curvature_[k] = routeCurvatureMarks(mission_, mission_.routes[k], pointsOf(k), env, t0, t1);
+}
+
+std::optional<double> MapModel::drawnRouteStart(const RouteSpec& spec,
+                                                const std::vector<LatLonDeg>& points) const {
+  if (!result_ || !result_->environment) return std::nullopt;
+  const auto s = bestRouteStart(mission_, spec, points, *result_->environment, result_->span_t0_s,
+                                result_->span_t1_s);
+  if (!s) return std::nullopt;
+  const double lo = std::ceil(s->window.t0_s), hi = std::floor(s->window.t1_s - s->duration_s);
+  return lo <= hi ? std::clamp(std::round(s->start_s), lo, hi) : std::round(s->start_s);
 }
 
 double MapModel::snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const {

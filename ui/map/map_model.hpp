@@ -11,8 +11,8 @@
 
 #include "core/mission/mission.hpp"
 #include "ui/map/map_view.hpp"
-#include "ui/map/route_curvature_marks.hpp"
-#include "ui/map/route_visibility.hpp"
+#include "core/planning/route_curvature_marks.hpp"
+#include "core/planning/route_visibility.hpp"
 #include "ui/worker/guidance_worker.hpp"
 
 namespace vizir::ui {
@@ -63,6 +63,10 @@ class MapModel : public QObject {
   const std::optional<RouteCurvatureMarks>& curvatureMarks(int route) const;
   /// t snapped into the nearest window in which `points` are seen (t itself when none).
   double snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const;
+  /// The start of a route being drawn (core/planning/route_start.hpp: the visibility window
+  /// nearest to where it was drawn that holds the whole route), whole seconds inside the window;
+  /// nullopt without a computed orbit or when no window holds it.
+  std::optional<double> drawnRouteStart(const RouteSpec& spec, const std::vector<LatLonDeg>& points) const;
 
  public slots:
   void setMission(const vizir::Mission& m);

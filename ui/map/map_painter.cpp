@@ -166,7 +166,8 @@ void drawSwathAndFootprint(QPainter& p, const MapView& v, const MapModel& m) {
   const double t = m.time_s();
   for (const RouteOutcome& o : r.routes) {
     if (!o.guidance || t < o.t0_s) continue;
-    for (const SwathEdges& e : o.ground.arrays) {
+    for (const RouteGround& ground : o.ground)
+    for (const SwathEdges& e : ground.arrays) {
       std::vector<GeoTimePoint> ring;
       for (const auto& q : e.left)
         if (q.t_s <= t) ring.push_back(q);
@@ -194,12 +195,13 @@ void drawSwathAndFootprint(QPainter& p, const MapView& v, const MapModel& m) {
 void drawTraces(QPainter& p, const MapView& v, const MapModel& m) {
   const ComputeResult& r = *m.result();
   const double limit = m.mission().spacecraft.max_off_nadir_deg;
-  for (const RouteOutcome& o : r.routes) {
-    if (o.ground.trace.size() < 2) continue;
-    const Unwrapped u = unwrapGeo(v, o.ground.trace);
+  for (const RouteOutcome& o : r.routes)
+  for (const RouteGround& ground : o.ground) {
+    if (ground.trace.size() < 2) continue;
+    const Unwrapped u = unwrapGeo(v, ground.trace);
     forEachCopy(p, v, u.lon_min, u.lon_max, [&] {
       for (int i = 1; i < u.poly.size(); ++i) {
-        const bool bad = o.ground.off_nadir_deg[i] > limit;
+        const bool bad = ground.off_nadir_deg[i] > limit;
         p.setPen(QPen(bad ? kRouteBad : kTrace, 2));
         p.drawLine(u.poly[i - 1], u.poly[i]);
       }

@@ -66,16 +66,25 @@ std::optional<std::pair<int, int>> MapRouteEditor::pick(const MapView& v, const 
 void MapRouteEditor::addPoint(const LatLonDeg& p) {
   const RouteKind kind = *drawKind_;
   if (drawing_ >= 0 && takesPoints(kind)) {
-    doc_->undoStack()->push(new AddRoutePointCommand(doc_, drawing_, p));
+    // The start follows the whole route drawn so far (route_start.hpp), in the same undo step.
+    const RouteSpec& spec = doc_->mission().routes[drawing_];
+    std::vector<LatLonDeg> pts = routePoints(spec);
+    pts.push_back(p);
+    std::optional<double> start = model_->drawnRouteStart(spec, pts);
+    if (start && *start == spec.start_s) start.reset();
+    doc_->undoStack()->push(new AddRoutePointCommand(doc_, drawing_, p, start));
     model_->select(drawing_, static_cast<int>(routePoints(doc_->mission().routes[drawing_]).size()) - 1);
     return;
   }
   RouteSpec r;
   r.kind = kind;
   r.law = defaultLaw(kind);
-  // At the current time, snapped into the nearest window when the first point is seen
-  // (route_visibility.hpp); a track route has no point to see.
-  const double start = kind == RouteKind::Track ? newStart_s_ : model_->snapStart({p}, r.height_m, newStart_s_);
+  // In the visibility window nearest to where it was drawn (route_start.hpp), else at the
+  // current time snapped into the nearest window that sees the point; a track route has no
+  // point to see.
+  const double start = kind == RouteKind::Track
+                           ? newStart_s_
+                           : model_->drawnRouteStart(r, {p}).value_or(model_->snapStart({p}, r.height_m, newStart_s_));
   r.start_s = std::max(0.0, std::round(start));
   if (kind == RouteKind::Track) r.duration_s = kNewTrackDuration_s;
   setRoutePoints(r, {p});

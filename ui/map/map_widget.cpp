@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ui/map/curvature_tip.hpp"
+#include "ui/map/route_problem_tip.hpp"
 #include "ui/map/map_model.hpp"
 #include "ui/map/map_painter.hpp"
 #include "ui/map/map_route_editor.hpp"
@@ -110,7 +111,8 @@ void MapWidget::leaveEvent(QEvent*) { emit cursorLeft(); }
 bool MapWidget::event(QEvent* e) {
   if (e->type() != QEvent::ToolTip) return QWidget::event(e);
   auto* h = static_cast<QHelpEvent*>(e);
-  const QString tip = curvatureTip(view_, *model_, h->pos());
+  QString tip = curvatureTip(view_, *model_, h->pos());
+  if (tip.isEmpty()) tip = routeProblemTip(view_, *model_, h->pos());
   if (tip.isEmpty())
     QToolTip::hideText();
   else

@@ -81,8 +81,14 @@ void MissionSummaryPanel::refresh() {
                               ellipsoidName(m.ellipsoid).toUpper(), routes));
   routesLabel_->setText(tr("Routes (%1)").arg(m.routes.size()));
   routes_->fill(m.routes);
+  if (result_ && result_->mission.routes.size() == m.routes.size()) routes_->markVerdicts(result_.get());
   params_->fill(m);
   fitRoutes();
+}
+
+void MissionSummaryPanel::setResult(const ComputeResultPtr& r) {
+  result_ = r;
+  refresh();
 }
 
 void MissionSummaryPanel::fitRoutes() {

@@ -4,6 +4,8 @@
 
 #include <QWidget>
 
+#include "ui/worker/guidance_worker.hpp"
+
 class QLabel;
 class QSplitter;
 
@@ -24,6 +26,8 @@ class MissionSummaryPanel : public QWidget {
 
  public slots:
   void refresh();
+  /// The last computation: its routes' verdicts are marked in the table.
+  void setResult(const vizir::ui::ComputeResultPtr& r);
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
@@ -39,6 +43,7 @@ class MissionSummaryPanel : public QWidget {
   RouteTable* routes_;
   MissionParametersTree* params_;
   QSplitter* splitter_;
+  ComputeResultPtr result_;
 };
 
 }  // namespace vizir::ui

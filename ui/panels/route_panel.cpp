@@ -127,14 +127,22 @@ void RoutePanel::refresh() {
   // The validator's messages about this route (at its path, or naming it, as an order or
   // overlap message does), then the last computation's verdict.
   QStringList lines;
-  const QRegularExpression about(QStringLiteral("(/routes/%1[/:])|(\\broute %1\\b)").arg(route_));
+  const QRegularExpression about(QStringLiteral("(/routes/%1([/: ]|$))|(\\broute %1\\b)").arg(route_));
   for (const std::string& msg : validateMission(m, "mission")) {
     const QString q = QString::fromStdString(msg);
     if (about.match(q).hasMatch()) lines << q;
   }
   if (result_ && route_ < static_cast<int>(result_->routes.size()) &&
-      result_->mission.routes.size() == m.routes.size() && !result_->routes[route_].error.empty())
-    lines << QString::fromStdString(result_->routes[route_].error);
+      result_->mission.routes.size() == m.routes.size() && !result_->routes[route_].error.empty()) {
+    const QString error = QString::fromStdString(result_->routes[route_].error);
+    bool said = false;  // an invalid route's error is the validator's message, already listed
+    for (const QString& l : lines) said = said || l.endsWith(error);
+    if (!said) lines << error;
+  }
+  if (result_ && route_ < static_cast<int>(result_->routes.size()) &&
+      result_->mission.routes.size() == m.routes.size())
+    for (const std::string& w : result_->routes[route_].warnings)
+      lines << tr("Warning: %1").arg(QString::fromStdString(w));
   problems_->setText(lines.join(QChar('\n')));
 }
 

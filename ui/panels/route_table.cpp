@@ -82,6 +82,26 @@ void RouteTable::fill(const std::vector<RouteSpec>& routes) {
   setCurrentIndex(QModelIndex());
 }
 
+void RouteTable::markVerdicts(const ComputeResult* result) {
+  const int n = topLevelItemCount();
+  if (!result || static_cast<int>(result->routes.size()) != n) return;
+  for (int k = 0; k < n; ++k) {
+    const RouteOutcome& o = result->routes[static_cast<size_t>(k)];
+    QTreeWidgetItem* it = topLevelItem(k);
+    QStringList lines;
+    for (const std::string& w : o.warnings) lines << tr("Warning: %1").arg(QString::fromStdString(w));
+    if (!o.error.empty()) lines.prepend(tr("No answer: %1").arg(QString::fromStdString(o.error)));
+    if (lines.isEmpty()) continue;
+    const QColor colour = o.error.empty() ? QColor(0xc0, 0x6a, 0x00) : QColor(0xc0, 0x20, 0x20);
+    const QString tip = lines.join(QChar('\n')) + QStringLiteral("\n\n") + it->toolTip(0);
+    for (int c = 0; c < kColumnCount; ++c) {
+      it->setForeground(c, colour);
+      it->setToolTip(c, tip);
+    }
+    it->setText(kIndex, QString::number(k) + (o.error.empty() ? QStringLiteral(" ⚠") : QStringLiteral(" ✖")));
+  }
+}
+
 int RouteTable::heightForRows(int rows) const {
   const int rowH = topLevelItemCount() > 0 ? rowHeight(indexFromItem(topLevelItem(0)))
                                            : fontMetrics().height() + 4;

@@ -6,6 +6,7 @@
 #include <QTreeWidget>
 
 #include "core/mission/mission.hpp"
+#include "ui/worker/mission_computation.hpp"
 
 namespace vizir::ui {
 
@@ -17,6 +18,10 @@ class RouteTable : public QTreeWidget {
 
   explicit RouteTable(QWidget* parent = nullptr);
   void fill(const std::vector<RouteSpec>& routes);
+  /// Marks the rows from a computation of these routes (ignored when it is of another route
+  /// list): a route without an answer in red with its message as the tool tip, one with a
+  /// warning in orange with the warning; the others as fill() left them.
+  void markVerdicts(const ComputeResult* result);
   /// Height that shows the header and `rows` rows without scrolling.
   int heightForRows(int rows) const;
 

@@ -45,7 +45,7 @@ PlotData samplePlotData(const ComputeResult& result, int route, double step_s) {
   const int n = std::max(1, static_cast<int>(std::ceil((o.t1_s - o.t0_s) / step_s)));
   for (int i = 0; i <= n; ++i) {
     const double t = std::min(o.t1_s, o.t0_s + i * step_s);
-    const GuidanceSample s = o.plan->sample(*o.guidance, t);
+    const GuidanceSample s = o.sampleAt(t);
     d.t_s.push_back(t);
     const double v[] = {s.angles.roll_rad * kDeg, s.angles.pitch_rad * kDeg, s.angles.yaw_rad * kDeg,
                         s.w_cam_eci_rad_s.x() * kDeg, s.w_cam_eci_rad_s.y() * kDeg, s.w_cam_eci_rad_s.z() * kDeg,

@@ -39,7 +39,7 @@ bool hasCameraAttitude(const Telemetry& tm) {
 Discrepancy discrepancyIn(const ReplaySample& s, const ComputeResult& result, const Eigen::Quaterniond& mount) {
   const int k = result.routeAt(s.t_s);
   if (k >= 0 && result.routes[k].plan && result.routes[k].guidance)
-    return discrepancyAgainst(s, result.routes[k].plan->sample(*result.routes[k].guidance, s.t_s), mount);
+    return discrepancyAgainst(s, result.routes[k].sampleAt(s.t_s), mount);
   Discrepancy d;
   d.t_s = s.t_s;
   return d;

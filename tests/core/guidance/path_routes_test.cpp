@@ -39,21 +39,20 @@ TEST(CurveRoute, FollowsTheSplineWithTheCurvatureReported) {
   }
 }
 
-TEST(CurveRoute, BeyondTheActuatorsIsRefusedWithThePlace) {
+TEST(CurveRoute, BeyondEq12IsAWarningWithThePlaceNotARefusal) {
   Mission m = test::demoMission();
   m.spacecraft.max_torque_N_m = 1e-6;  // limit ~3e-7 1/m: a 10 km-radius bend is far beyond
   m.routes = {test::pathRoute(RouteKind::Curve, 1100.0,
                               {besideTrack(m, 1100, 0.0), besideTrack(m, 1100, 0.0, 50e3),
                                besideTrack(m, 1100, 10e3, 60e3), besideTrack(m, 1100, 60e3, 60e3)})};
-  try {
-    GuidancePlan::compute(m);
-    FAIL() << "expected a refusal";
-  } catch (const NoSolutionError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("route 0"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("arc length"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("exceeds the limit"), std::string::npos) << msg;
-  }
+  // 000 eq 12 is a rough estimate of what can certainly be imaged: the guidance is computed and
+  // warned about (the actuators' check, core/planning, is what refuses).
+  const auto plan = GuidancePlan::compute(m);
+  const RouteGuidance& r = plan->routes().front();
+  EXPECT_GT(r.max_curvature_1_m, r.curvature_limit_1_m);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("000 eq 12"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("m along it"), std::string::npos) << r.warnings[0];
 }
 
 TEST(OrthodromicLegs, ThreePointsAreTwoLegsJoinedByASlew) {

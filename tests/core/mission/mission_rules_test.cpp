@@ -304,10 +304,12 @@ const RuleCase kCases[] = {
      [](auto& j) { j["routes"].push_back({{"kind", "stereo"}, {"start_s", 2000.0}}); },
      "/routes/3/target_deg", {"missing"}},
     // sequence
-    {"routes_order", [](auto& j) { route(j, 1)["start_s"] = 500; }, "/routes/1/start_s",
-     {"increasing start_s", "route 0"}},
+    // Routes in any order (interfaces.md, extensions): an overlap is refused at the later one,
+    // whatever the file's order, naming both pointers.
     {"routes_overlap", [](auto& j) { route(j, 1)["start_s"] = 600; }, "/routes/1/start_s",
-     {"route 1 (\"ortho\")", "route 0 (\"t1\")", "ends at 615", "overlap"}},
+     {"/routes/1 (\"ortho\")", "/routes/0 (\"t1\")", "ends at 615", "overlap"}},
+    {"routes_overlap_out_of_order", [](auto& j) { route(j, 1)["start_s"] = 500; }, "/routes/0/start_s",
+     {"/routes/0 (\"t1\") starts at 535", "/routes/1 (\"ortho\") ends at 560", "overlap"}},
     // view (the optional 3D view section)
     {"view_not_object", [](auto& j) { j["view"] = "orbit"; }, "/view",
      {"expected an object", "string"}},

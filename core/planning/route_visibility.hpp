@@ -12,7 +12,7 @@
 #include "core/guidance/guidance_environment.hpp"
 #include "core/mission/mission.hpp"
 
-namespace vizir::ui {
+namespace vizir {
 
 struct TimeWindow {
   double t0_s = 0.0, t1_s = 0.0;
@@ -43,4 +43,4 @@ std::optional<double> snapIntoWindows(const std::vector<TimeWindow>& windows, do
 double minOffNadirDeg(const GuidanceEnvironment& env, const LatLonDeg& p, double height_m, double t0_s,
                       double t1_s, double step_s = 2.0);
 
-}  // namespace vizir::ui
+}  // namespace vizir

@@ -16,7 +16,7 @@
 #include "core/guidance/guidance_environment.hpp"
 #include "core/mission/mission.hpp"
 
-namespace vizir::ui {
+namespace vizir {
 
 struct CurvatureSpan {
   double max_curvature_1_m = 0.0;  ///< max |kappa_g| over the span
@@ -46,4 +46,4 @@ std::optional<RouteCurvatureMarks> routeCurvatureMarks(const Mission& mission, c
                                                        const GuidanceEnvironment* env, double span_t0_s,
                                                        double span_t1_s);
 
-}  // namespace vizir::ui
+}  // namespace vizir

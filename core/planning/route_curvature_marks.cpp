@@ -1,4 +1,4 @@
-#include "ui/map/route_curvature_marks.hpp"
+#include "core/planning/route_curvature_marks.hpp"
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include "core/route/spline_route.hpp"
 #include "core/util/errors.hpp"
 
-namespace vizir::ui {
+namespace vizir {
 
 bool RouteCurvatureMarks::anyBeyond() const {
   return std::any_of(spans.begin(), spans.end(), [](const CurvatureSpan& s) { return s.beyond; });
@@ -77,4 +77,4 @@ std::optional<RouteCurvatureMarks> routeCurvatureMarks(const Mission& m, const R
   return marks;
 }
 
-}  // namespace vizir::ui
+}  // namespace vizir

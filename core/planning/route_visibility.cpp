@@ -1,9 +1,9 @@
-#include "ui/map/route_visibility.hpp"
+#include "core/planning/route_visibility.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace vizir::ui {
+namespace vizir {
 namespace {
 
 constexpr double kRad = M_PI / 180.0;
@@ -90,4 +90,4 @@ double minOffNadirDeg(const GuidanceEnvironment& env, const LatLonDeg& p, double
   return best;
 }
 
-}  // namespace vizir::ui
+}  // namespace vizir

@@ -8,7 +8,7 @@
 
 #include "core/guidance/guidance_plan.hpp"
 
-namespace vizir::ui {
+namespace vizir {
 
 struct GeoTimePoint {
   double t_s = 0.0;
@@ -44,4 +44,4 @@ std::vector<std::vector<GeoTimePoint>> footprintAt(const GuidancePlan& plan,
                                                    const GuidanceSample& sample,
                                                    double height_m);
 
-}  // namespace vizir::ui
+}  // namespace vizir

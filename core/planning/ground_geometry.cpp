@@ -1,11 +1,11 @@
-#include "ui/worker/ground_geometry.hpp"
+#include "core/planning/ground_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/imaging/sight.hpp"
 
-namespace vizir::ui {
+namespace vizir {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
@@ -84,4 +84,4 @@ std::vector<std::vector<GeoTimePoint>> footprintAt(const GuidancePlan& plan,
   return out;
 }
 
-}  // namespace vizir::ui
+}  // namespace vizir

@@ -1,0 +1,18 @@
+// What `guidance` and `simulate` say about a computed mission (core/planning/mission_plan.hpp):
+// warnings always (on stderr, "FILE: /routes/N ..."); routes without an answer either refuse the
+// run, every one listed (InputError: exit 2, nothing written), or with --keep-going are warned
+// about and left out.
+#pragma once
+
+#include <string>
+
+#include "core/planning/mission_plan.hpp"
+
+namespace vizir::cli {
+
+/// Throws InputError (each message prefixed with `file`) when a route has no answer and not
+/// keep_going, when nothing has an answer, or when the simulation could not run.
+void reportPlan(const MissionPlan& plan, const std::string& file, bool keep_going,
+                const std::string& command);
+
+}  // namespace vizir::cli

@@ -66,15 +66,16 @@ class GuidanceWorkerTest : public QObject {
     for (const RouteOutcome& o : r->routes) {
       QVERIFY2(o.error.empty(), o.error.c_str());
       QVERIFY(o.plan && o.guidance);
-      QVERIFY(o.ground.trace.size() > 10);
-      QCOMPARE(o.ground.arrays.size(), size_t(3));
+      QCOMPARE(o.ground.size(), size_t(1));  // one imaging stretch each
+      QVERIFY(o.ground[0].trace.size() > 10);
+      QCOMPARE(o.ground[0].arrays.size(), size_t(3));
     }
     QCOMPARE(r->routes[1].t0_s, 700.0);
     QVERIFY(r->environment);
     QVERIFY(r->ground_track.size() > 50);
     QVERIFY(r->span_t0_s <= 535.0 && r->span_t1_s >= 980.0);
     // The orthodromic route's trace runs from its first point to its second (1 km).
-    const auto& tr = r->routes[1].ground.trace;
+    const auto& tr = r->routes[1].ground[0].trace;
     QVERIFY(std::abs(tr.front().lat_deg - 43.5) < 0.01 && std::abs(tr.front().lon_deg - 8.4) < 0.01);
     QCOMPARE(busy.size(), 2);
   }

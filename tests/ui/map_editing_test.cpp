@@ -187,7 +187,7 @@ class MapEditingTest : public QObject {
     const ComputeResultPtr res = w->computation()->result();
     for (const RouteOutcome& o : res->routes) QVERIFY2(o.error.empty(), o.error.c_str());
     QVERIFY(res->routes[1].guidance);
-    QVERIFY(res->routes[1].ground.trace.size() > 10);
+    QVERIFY(res->routes[1].ground.at(0).trace.size() > 10);
     QCOMPARE(w->mapModel()->result(), res);
     // The footprint is on the map while the route is imaged.
     w->setMissionTime(res->routes[1].t0_s + 5.0);

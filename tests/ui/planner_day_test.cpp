@@ -101,7 +101,7 @@ class PlannerDayTest : public QObject {
     std::vector<QByteArray> before;  // the document before each undo step
     for (int k = 0; k < 3; ++k) {
       const int steps = w.document()->undoStack()->count();
-      const QByteArray snap = QByteArray::fromStdString(missionToJson(w.document()->mission()).dump());
+      const QByteArray snap = QByteArray::fromStdString(missionToJson(w.document()->mission()));
       drawRoute(w, besideTrack(*base, drawn[k], 60e3), besideTrack(*base, drawn[k], 60e3, 150e3));
       QCOMPARE(w.document()->undoStack()->count(), steps + 2);  // add route, add point
       before.push_back(snap);
@@ -128,7 +128,7 @@ class PlannerDayTest : public QObject {
     }
 
     // A fourth route where no pass sees it (2500 km off the track): marked, the others stay.
-    const QByteArray snap4 = QByteArray::fromStdString(missionToJson(w.document()->mission()).dump());
+    const QByteArray snap4 = QByteArray::fromStdString(missionToJson(w.document()->mission()));
     drawRoute(w, besideTrack(*base, 650.0, 2500e3), besideTrack(*base, 650.0, 2500e3, 150e3));
     w.computeNow();
     const ComputeResultPtr res = w.computation()->result();
@@ -172,7 +172,7 @@ class PlannerDayTest : public QObject {
 
     // Undo restores each step: the fourth route, then each drawn route (point, then route).
     QUndoStack* undo = w.document()->undoStack();
-    auto now = [&w] { return QByteArray::fromStdString(missionToJson(w.document()->mission()).dump()); };
+    auto now = [&w] { return QByteArray::fromStdString(missionToJson(w.document()->mission())); };
     undo->undo();
     undo->undo();
     QCOMPARE(now(), snap4);

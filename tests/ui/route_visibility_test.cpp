@@ -60,7 +60,8 @@ class RouteVisibilityTest : public QObject {
     }
     const double worst = std::max(minOffNadirDeg(env, route[0], 0.0, 700, 780), minOffNadirDeg(env, route[1], 0.0, 700, 780));
     double guided = 0.0;
-    for (double a : demo_->routes[1].ground.off_nadir_deg) guided = std::max(guided, a);
+    for (const RouteGround& g : demo_->routes[1].ground)
+      for (double a : g.off_nadir_deg) guided = std::max(guided, a);
     qInfo("closest approach off-nadir of the route's ends %.2f deg; guidance up to %.2f deg", worst, guided);
     QVERIFY(worst <= guided + 0.5);
     // The other side of the Earth: never seen.
@@ -104,7 +105,7 @@ class RouteVisibilityTest : public QObject {
     QTest::keyClick(map, Qt::Key_Return);
     const Mission& m = w.document()->mission();
     QCOMPARE(m.routes.size(), size_t(4));
-    const int k = w.mapModel()->selectedRoute();  // the new route, placed in time order
+    const int k = w.mapModel()->selectedRoute();  // the new route, at the end of the list
     QVERIFY(k >= 0);
     const RouteSpec& added = m.routes[k];
     const std::vector<LatLonDeg> pts = routePoints(added);
@@ -114,8 +115,13 @@ class RouteVisibilityTest : public QObject {
     QVERIFY(!windows.empty());
     qInfo("new route at 300 s snapped to %.0f s (window %.2f..%.2f s)", added.start_s, windows[0].t0_s,
           windows[0].t1_s);
-    QCOMPARE(added.start_s, std::round(windows[0].t0_s));
-    QVERIFY(routeSeenAt(env, {pts[0]}, 0.0, limit, added.start_s + 1.0));
+    // Issue 14: the start is in the window of the pass where it was drawn in which the whole
+    // route (both points) is seen (core/planning/route_start.hpp), not at the timeline's time.
+    const auto both = visibilityWindows(env, pts, 0.0, limit, w.computation()->result()->span_t0_s,
+                                        w.computation()->result()->span_t1_s);
+    QVERIFY(!both.empty());
+    QVERIFY(added.start_s >= both[0].t0_s && added.start_s <= both[0].t1_s);
+    QVERIFY(routeSeenAt(env, pts, 0.0, limit, added.start_s + 1.0));
     // The model shows the selected route's window and grades its point.
     const MapModel::Visibility& vis = w.mapModel()->visibility();
     QCOMPARE(vis.route, k);

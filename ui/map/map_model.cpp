@@ -131,8 +131,20 @@ void MapModel::updateCurvature(int route) {
 std::optional<double> MapModel::drawnRouteStart(const RouteSpec& spec,
                                                 const std::vector<LatLonDeg>& points) const {
   if (!result_ || !result_->environment) return std::nullopt;
-  const auto s = bestRouteStart(mission_, spec, points, *result_->environment, result_->span_t0_s,
-                                result_->span_t1_s);
+  constexpr double kOrbit_s = 6000.0;
+  if (startEnvOf_ != result_.get()) {
+    startEnvOf_ = result_.get();
+    startT0_s_ = std::max(0.0, result_->span_t0_s - kOrbit_s);
+    startT1_s_ = result_->span_t1_s + kOrbit_s;
+    try {
+      startEnv_ = std::make_shared<const GuidanceEnvironment>(result_->mission, startT0_s_, startT1_s_);
+    } catch (const std::exception&) {
+      startEnv_ = result_->environment;  // the result's own span
+      startT0_s_ = result_->span_t0_s;
+      startT1_s_ = result_->span_t1_s;
+    }
+  }
+  const auto s = bestRouteStart(mission_, spec, points, *startEnv_, startT0_s_, startT1_s_);
   if (!s) return std::nullopt;
   const double lo = std::ceil(s->window.t0_s), hi = std::floor(s->window.t1_s - s->duration_s);
   return lo <= hi ? std::clamp(std::round(s->start_s), lo, hi) : std::round(s->start_s);

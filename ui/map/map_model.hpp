@@ -87,6 +87,11 @@ class MapModel : public QObject {
   QString dayProblem_;
   Mission mission_;
   ComputeResultPtr result_;
+  /// The orbit a drawn route's start is searched on: the result's span widened by an orbit on
+  /// each side (a route may be drawn on a pass the routes do not cover yet), built on demand.
+  mutable std::shared_ptr<const GuidanceEnvironment> startEnv_;
+  mutable const ComputeResult* startEnvOf_ = nullptr;
+  mutable double startT0_s_ = 0.0, startT1_s_ = 0.0;
   double t_s_ = 0.0;
   std::optional<GeoDeg> subSolar_;
   int active_ = -1;

@@ -64,7 +64,7 @@ TEST(SlewPlan, GapTooShortSaysHowMuchTimeIsMissing) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("slew between route 0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("no slew between /routes/0"), std::string::npos) << msg;
     EXPECT_NE(msg.find("s more than the gap of 5 s"), std::string::npos) << msg;
   }
 }

@@ -50,7 +50,9 @@ TEST(MissionPlan, RoutesInAnyOrderKeepTheirIndexAndFollowTheStartTimes) {
     EXPECT_EQ(sa[i].t1_s, sb[i].t1_s);
     // The file's index: route k of the demo is route n-1-k of the reversed file.
     EXPECT_EQ(sb[i].route_index, sa[i].route_index < 0 ? -1 : n - 1 - sa[i].route_index);
-    if (i > 0) EXPECT_LE(sb[i - 1].t1_s, sb[i].t0_s + 1e-9);
+    if (i > 0) {
+      EXPECT_LE(sb[i - 1].t1_s, sb[i].t0_s + 1e-9);
+    }
     // Same attitude at the middle of each stretch.
     const double t = 0.5 * (sa[i].t0_s + sa[i].t1_s);
     EXPECT_LT(a.plan->sample(sa[i], t).q_cam_from_eci.angularDistance(b.plan->sample(sb[i], t).q_cam_from_eci), 1e-12);
@@ -121,34 +123,39 @@ TEST(MissionPlan, ComputeListsEveryRouteWithoutAnAnswer) {
 
 TEST(MissionPlan, CurvatureBeyondEq12WarnsTheActuatorsRefuse) {
   Mission m = test::demoMission();
-  // A 10 km-radius bend: far beyond eq 12's estimate with the demo's 1e-3 N m.
-  const std::vector<LatLonDeg> bend{besideTrack(m, 1100, 0.0), besideTrack(m, 1100, 0.0, 50e3),
-                                    besideTrack(m, 1100, 10e3, 60e3), besideTrack(m, 1100, 60e3, 60e3)};
-  m.routes = {test::pathRoute(RouteKind::Curve, 1100.0, bend)};
+  // A parabola 30 km right of the track bending 9 km over 50 km steps (max curvature 6.7e-6 1/m).
+  // With inertia diag(0.5, 0.45, 0.1) eq 12's w_max = sqrt(M0 / 0.4) puts the limit at 6.3e-6
+  // 1/m, while the torque the reference needs stays within the 1e-3 N m (measured: with the
+  // demo's inertia the limit is 9.0e-6 and a 12 km bend, 9.2e-6 1/m, already needs 1.04e-3 N m:
+  // there eq 12 is no more prudent than the actuators' check).
+  m.spacecraft.inertia_kg_m2 = {{{0.5, 0, 0}, {0, 0.45, 0}, {0, 0, 0.1}}};
+  m.disturbances.inertia_error_kg_m2 = {};
+  const double b = 9e3;
+  m.routes = {test::pathRoute(RouteKind::Curve, 1100.0,
+                              {besideTrack(m, 1100, 30e3), besideTrack(m, 1100, 30e3 + b, 50e3),
+                               besideTrack(m, 1100, 30e3 + 4 * b, 100e3), besideTrack(m, 1100, 30e3 + 9 * b, 150e3)})};
+  ASSERT_TRUE(validateMission(m, "m").empty());
   PlanningOptions opt;
   opt.simulate = false;
   const MissionPlan p = computeMissionPlan(m, opt);
-  const RouteGuidance& g = p.plan ? p.plan->routes().front() : RouteGuidance{};
-  if (p.routes[0].computed()) {
-    // Warned, not refused: the torque and rate the reference needs are within the limits.
-    EXPECT_GT(g.max_curvature_1_m, g.curvature_limit_1_m);
-    ASSERT_EQ(p.routes[0].warnings.size(), 1u);
-    EXPECT_TRUE(contains(p.routes[0].warnings[0], "/routes/0: the route bends more than 000 eq 12"))
-        << p.routes[0].warnings[0];
-  } else {
-    EXPECT_TRUE(contains(p.routes[0].error, "the actuators can never follow")) << p.routes[0].error;
-  }
-  // With a thousand times less torque the actuators refuse it, with the time.
-  m.spacecraft.max_torque_N_m = 1e-6;
+  ASSERT_TRUE(p.routes[0].computed()) << p.routes[0].error;
+  const RouteGuidance& g = p.plan->routes().front();
+  EXPECT_GT(g.max_curvature_1_m, g.curvature_limit_1_m);
+  ASSERT_EQ(p.routes[0].warnings.size(), 1u);
+  EXPECT_TRUE(contains(p.routes[0].warnings[0], "/routes/0: the route bends more than 000 eq 12"))
+      << p.routes[0].warnings[0];
+  EXPECT_EQ(p.warnings(), p.routes[0].warnings);
+  // With 3 % of the torque the actuators refuse it, with the time.
+  m.spacecraft.max_torque_N_m = 3e-5;
   const MissionPlan weak = computeMissionPlan(m, opt);
   EXPECT_FALSE(weak.plan);
   EXPECT_TRUE(contains(weak.routes[0].error, "/routes/0: at t = ")) << weak.routes[0].error;
   EXPECT_TRUE(contains(weak.routes[0].error, "can never follow this route")) << weak.routes[0].error;
-  // A rate limit below what the route needs refuses it too.
+  // A rate limit below the rate the route needs refuses it too.
   m.spacecraft.max_torque_N_m = 1e-3;
-  m.spacecraft.max_rate_deg_s = 1e-3;
+  m.spacecraft.max_rate_deg_s = 0.05;  // below the orbital rate (0.06 deg/s) any Earth pointing needs
   const MissionPlan slow = computeMissionPlan(m, opt);
-  EXPECT_TRUE(contains(slow.routes[0].error, "beyond spacecraft.max_rate_deg_s = 0.001")) << slow.routes[0].error;
+  EXPECT_TRUE(contains(slow.routes[0].error, "beyond spacecraft.max_rate_deg_s = 0.05")) << slow.routes[0].error;
 }
 
 TEST(RouteStart, ADrawnRouteStartsInTheWindowOfThePassNearestWhereItWasDrawn) {

@@ -1,5 +1,6 @@
-// Adds a route at its place in start_s order (the scenario's routes are sorted by start time),
-// after any route starting at the same time. Undo removes it.
+// Adds a route at the end of the list: routes may be in any order (interfaces.md, extensions),
+// the index is the file's and stays; the computation and the timeline follow start times.
+// Undo removes it.
 #pragma once
 
 #include "core/mission/mission_names.hpp"
@@ -10,9 +11,8 @@ namespace vizir::ui {
 class AddRouteCommand : public ReplaceMissionCommand {
  public:
   AddRouteCommand(MissionDocument* doc, const RouteSpec& route);
-  /// Where the route goes in doc's routes.
+  /// Where the route goes in doc's routes (the end).
   int index() const { return index_; }
-  static int insertionIndex(const Mission& m, double start_s);
 
  private:
   static Mission edited(const Mission& m, const RouteSpec& route);

@@ -71,7 +71,7 @@ int runSimulate(const std::vector<std::string>& argv) {
   const Progress progress = terminalProgress("simulate");
   MissionPlan computed = computeMissionPlan(mission, options, progress);
   if (options.simulation.output_step_s && computed.simulation_error.find("output step") != std::string::npos)
-    computed.simulation_error = "option --step: " + computed.simulation_error;
+    computed.simulation_error = "option --step: " + computed.simulation_error.substr(computed.simulation_error.find("output step"));
   reportPlan(computed, file, args.has("keep-going"), "simulate");
   const auto& plan = computed.plan;
   const std::vector<RouteSimulation>& sims = computed.simulation;

@@ -168,17 +168,19 @@ class MapEditingTest : public QObject {
     auto w = makeWindow();
     QVERIFY(w);
     QVERIFY(w->openFile(demoWithoutOrthodromic()));
+    w->computeNow();  // the ground track the user draws beside
     MapWidget* map = w->mapWidget();
-    w->setMissionTime(700.0);  // new routes start at the current time
+    w->setMissionTime(300.0);  // the start comes from where the route is drawn, not the time
     w->drawAction(static_cast<int>(RouteKind::Orthodromic))->trigger();
     QSignalSpy results(w->computation(), &ComputeController::resultChanged);
     QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 43.5, 8.4));
     QTest::mouseClick(map, Qt::LeftButton, {}, at(map, 47.4, 7.3));
     QTest::keyClick(map, Qt::Key_Escape);
-    // Inserted in start order, between the tracks at 535 s and 900 s.
-    const RouteSpec& r = w->document()->mission().routes.at(1);
+    // Added at the end of the list (index 2: routes in any order); its start in the pass where it
+    // was drawn, between the tracks at 535-615 s and 900-980 s (route_start.hpp).
+    const RouteSpec& r = w->document()->mission().routes.at(2);
     QCOMPARE(r.kind, RouteKind::Orthodromic);
-    QCOMPARE(r.start_s, 700.0);
+    QVERIFY2(r.start_s > 615.0 && r.start_s < 900.0, qPrintable(QString::number(r.start_s)));
     QCOMPARE(r.points_deg.size(), size_t(2));
     // The edits trigger the (debounced) computation by themselves.
     QVERIFY(results.wait(60000));
@@ -186,12 +188,12 @@ class MapEditingTest : public QObject {
       QVERIFY(results.wait(60000));
     const ComputeResultPtr res = w->computation()->result();
     for (const RouteOutcome& o : res->routes) QVERIFY2(o.error.empty(), o.error.c_str());
-    QVERIFY(res->routes[1].guidance);
-    QVERIFY(res->routes[1].ground.at(0).trace.size() > 10);
+    QVERIFY(res->routes[2].guidance);
+    QVERIFY(res->routes[2].ground.at(0).trace.size() > 10);
     QCOMPARE(w->mapModel()->result(), res);
     // The footprint is on the map while the route is imaged.
-    w->setMissionTime(res->routes[1].t0_s + 5.0);
-    QCOMPARE(w->mapModel()->activeRoute(), 1);
+    w->setMissionTime(res->routes[2].t0_s + 5.0);
+    QCOMPARE(w->mapModel()->activeRoute(), 2);
     QCOMPARE(w->mapModel()->footprint().size(), size_t(3));
     QVERIFY(w->mapModel()->subSolar().has_value());
   }

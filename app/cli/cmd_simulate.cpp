@@ -4,11 +4,13 @@
 #include <iostream>
 
 #include "app/cli/command.hpp"
+#include "app/cli/plan_report.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/simulate_mc.hpp"
 #include "core/guidance/guidance_plan.hpp"
 #include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/planning/plan_output.hpp"
 #include "core/simulation/sim_csv.hpp"
 #include "core/simulation/route_simulation.hpp"
 #include "core/simulation/sim_summary.hpp"
@@ -44,17 +46,18 @@ std::string simCcsdsText(const std::vector<RouteSimulation>& sims, const Mission
 }
 
 int runSimulate(const std::vector<std::string>& argv) {
-  const Args args(argv, simulateValueOptions(), {"sign-flips"});
+  const Args args(argv, simulateValueOptions(), {"sign-flips", "keep-going"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli simulate SCENARIO --out sim.csv (see --help)");
   const bool monte_carlo = args.has("monte-carlo");
+  const std::string file = args.positional()[0];
   const std::string out_path = args.value("out").value_or(monte_carlo ? "runs.csv" : "sim.csv");
   RunFiles files;
-  files.input(args.positional()[0]);
+  files.input(file);
   files.output("out", out_path);
   if (const auto summary = args.value("summary")) files.output("summary", *summary);
   if (!monte_carlo && args.has("telemetry")) files.output("telemetry", args.require("telemetry"));
-  const Mission mission = loadMissionWithRoutes(args.positional()[0]);
+  const Mission mission = loadMissionWithRoutes(file);
   GuidanceOptions goptions;
   goptions.only_route = args.optionalInteger("route", 0, 1 << 20);
   const std::string format = args.value("format").value_or("csv");
@@ -68,24 +71,19 @@ int runSimulate(const std::vector<std::string>& argv) {
   std::optional<SynthOptions> synth;
   if (args.has("telemetry")) synth = synthOptionsFromArgs(args);
 
-  SimulationOptions options;
-  if (args.has("step")) options.output_step_s = args.number("step", 0.0, 1e-4, 3600.0);
+  PlanningOptions options;
+  options.guidance = goptions;
+  if (args.has("step")) options.simulation.output_step_s = args.number("step", 0.0, 1e-4, 3600.0);
   const Progress progress = terminalProgress("simulate");
-  const auto plan = GuidancePlan::compute(mission, goptions, progress);
+  MissionPlan computed = computeMissionPlan(mission, options, progress);
+  if (options.simulation.output_step_s && computed.simulation_error.find("output step") != std::string::npos)
+    computed.simulation_error = "option --step: " + computed.simulation_error.substr(computed.simulation_error.find("output step"));
+  reportPlan(computed, file, args.has("keep-going"), "simulate");
+  const auto& plan = computed.plan;
+  const std::vector<RouteSimulation>& sims = computed.simulation;
   if (synth)
     checkOutputRows((plan->routes().back().t1_s - plan->routes().front().t0_s) / synth->period_s,
                     "period-s", "telemetry every " + std::to_string(synth->period_s) + " s");
-  std::vector<RouteSimulation> sims;
-  try {
-    sims = simulatePlan(mission, *plan, options, progress);
-  } catch (const NoSolutionError&) {
-    throw;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    if (options.output_step_s && what.find("output step") != std::string::npos)
-      throw InputError("option --step: " + what);
-    throw;
-  }
   // Every file is written complete before any is renamed into place; the main output is last.
   std::string tm_text;
   if (synth) {
@@ -96,13 +94,11 @@ int runSimulate(const std::vector<std::string>& argv) {
   }
   std::ostream& out = files.stream(out_path);
   if (format == "csv") {
-    writeCsvHeader(out, simCsvColumns());
-    for (const RouteSimulation& s : sims)
-      for (const SimRow& row : s.rows) writeCsvRow(out, simCsvRow(row, plan->environment().camera()));
+    writeSimCsv(out, *plan, sims);
   } else {
     out << simCcsdsText(sims, mission, format);
   }
-  if (const auto summary = args.value("summary")) files.write(*summary, simulationSummaryJson(sims).dump(2) + "\n");
+  if (const auto summary = args.value("summary")) files.write(*summary, simSummaryText(sims));
   if (synth) files.write(args.require("telemetry"), tm_text);
   files.commit();
   endProgress();
@@ -112,7 +108,7 @@ int runSimulate(const std::vector<std::string>& argv) {
 const CommandRegistration kSimulate{Command{
     "simulate", "closed-loop attitude simulation along the guidance (CSV, summary JSON, Monte Carlo)",
     "usage: vizir-cli simulate SCENARIO [--out sim.csv] [--step S] [--route N]\n"
-    "                          [--summary summary.json] [--format csv|aem|oem]\n"
+    "                          [--summary summary.json] [--format csv|aem|oem] [--keep-going]\n"
     "                          [--telemetry tm.csv [--period-s P] [--noise-position-m 5]\n"
     "                           [--noise-velocity-m-s 0.05] [--noise-attitude-arcsec 10]\n"
     "                           [--gaps FROM:TO,...] [--seed S] [--sign-flips]]\n"
@@ -123,7 +119,10 @@ const CommandRegistration kSimulate{Command{
     "start to the last route's end through the slews between routes, from\n"
     "simulation.initial_*_error at the start (--route N: that route alone, from its start).\n"
     "Before running, the torque each route's guidance needs is checked\n"
-    "against the actuators: a route they can never follow is an error (exit 2) naming the time.\n"
+    "against the actuators (and its rate against spacecraft.max_rate_deg_s): a route they can\n"
+    "never follow has no answer, like one out of reach. Every route without an answer is listed\n"
+    "(file, /routes/N, time) with exit 2 and nothing written; with --keep-going each is a\n"
+    "warning and the loop runs through the others (exit 0).\n"
     "sim.csv has the columns of guidance.csv with the simulated attitude (route -1 on slews),\n"
     "then torques, disturbances, wheel momentum, pointing (geodesic distance on the ellipsoid)\n"
     "and IMV errors (README). smear_max_px: the simulated image's smear against the line rates\n"

@@ -151,7 +151,7 @@ std::vector<RouteSimulation> simulateStretches(const Mission& mission, const Gui
     s.t1_s = r.t1_s;
     if (s.slew()) continue;
     s.analysis = analyseRoute(mission, plan, r);
-    if (options.check_actuators) checkActuatorsCanFollow(s.analysis, r);
+    if (options.check_actuators) checkActuatorsCanFollow(s.analysis, r, mission.spacecraft.max_rate_deg_s);
   }
 
   checkSimulationWork(mission, stretches.front()->t0_s, stretches.back()->t1_s, options.output_step_s);

@@ -11,8 +11,8 @@
 
 #include "core/mission/mission.hpp"
 #include "ui/map/map_view.hpp"
-#include "ui/map/route_curvature_marks.hpp"
-#include "ui/map/route_visibility.hpp"
+#include "core/planning/route_curvature_marks.hpp"
+#include "core/planning/route_visibility.hpp"
 #include "ui/worker/guidance_worker.hpp"
 
 namespace vizir::ui {
@@ -63,6 +63,10 @@ class MapModel : public QObject {
   const std::optional<RouteCurvatureMarks>& curvatureMarks(int route) const;
   /// t snapped into the nearest window in which `points` are seen (t itself when none).
   double snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const;
+  /// The start of a route being drawn (core/planning/route_start.hpp: the visibility window
+  /// nearest to where it was drawn that holds the whole route), whole seconds inside the window;
+  /// nullopt without a computed orbit or when no window holds it.
+  std::optional<double> drawnRouteStart(const RouteSpec& spec, const std::vector<LatLonDeg>& points) const;
 
  public slots:
   void setMission(const vizir::Mission& m);
@@ -83,6 +87,11 @@ class MapModel : public QObject {
   QString dayProblem_;
   Mission mission_;
   ComputeResultPtr result_;
+  /// The orbit a drawn route's start is searched on: the result's span widened by an orbit on
+  /// each side (a route may be drawn on a pass the routes do not cover yet), built on demand.
+  mutable std::shared_ptr<const GuidanceEnvironment> startEnv_;
+  mutable const ComputeResult* startEnvOf_ = nullptr;
+  mutable double startT0_s_ = 0.0, startT1_s_ = 0.0;
   double t_s_ = 0.0;
   std::optional<GeoDeg> subSolar_;
   int active_ = -1;

@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+#include "ui/worker/guidance_worker.hpp"
+
 class QLabel;
 class QSplitter;
 
@@ -25,6 +27,8 @@ class MissionSummaryPanel : public QWidget {
 
  public slots:
   void refresh();
+  /// The last computation: its routes' verdicts are marked in the table.
+  void setResult(const vizir::ui::ComputeResultPtr& r);
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
@@ -40,6 +44,7 @@ class MissionSummaryPanel : public QWidget {
   RouteTable* routes_;
   MissionParametersTree* params_;
   QSplitter* splitter_;
+  ComputeResultPtr result_;
 };
 
 }  // namespace vizir::ui

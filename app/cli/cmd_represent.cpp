@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/command.hpp"
+#include "app/cli/plan_report.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "core/earth/constants.hpp"
 #include "core/guidance/guidance_plan.hpp"
@@ -27,7 +28,7 @@ int runRepresent(const std::vector<std::string>& argv) {
   const Mission mission = loadMissionWithRoutes(args.positional()[0]);
   GuidanceOptions options;
   options.only_route = args.optionalInteger("route", 0, 1 << 20);
-  const auto plan = GuidancePlan::compute(mission, options, terminalProgress("represent"));
+  const auto plan = computePlanOf(mission, args.positional()[0], options, terminalProgress("represent"));
   double intervals = 0.0;
   for (const RouteGuidance& r : plan->routes())
     if (r.route_index >= 0) intervals += std::ceil((r.t1_s - r.t0_s) / interval);

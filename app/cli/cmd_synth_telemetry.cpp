@@ -1,6 +1,7 @@
 // vizir-cli synth-telemetry SCENARIO --out tm.csv [--period-s P] [--noise-position-m N]
 //   [--noise-velocity-m-s N] [--noise-attitude-arcsec N] [--gaps A:B,C:D] [--seed S] [--sign-flips]
 #include "app/cli/command.hpp"
+#include "app/cli/plan_report.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/telemetry_input.hpp"
 #include "core/guidance/guidance_plan.hpp"
@@ -25,7 +26,7 @@ int runSynth(const std::vector<std::string>& argv) {
   files.input(args.positional()[0]);
   files.output("out", out_path);
   const Mission mission = loadMissionWithRoutes(args.positional()[0]);
-  const auto plan = GuidancePlan::compute(mission, {}, terminalProgress("synth-telemetry"));
+  const auto plan = computePlanOf(mission, args.positional()[0], {}, terminalProgress("synth-telemetry"));
   endProgress();
   o.t0_s = plan->routes().front().t0_s;
   o.t1_s = plan->routes().back().t1_s;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/cli/plan_report.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "core/mission/mission_limits.hpp"
 #include "core/simulation/monte_carlo_csv.hpp"
@@ -65,7 +66,7 @@ int runMonteCarlo(const Args& args, const Mission& mission, const GuidanceOption
   const int threads = args.integer("threads", 0, 0, 1024);
   if (args.has("step")) throw InputError("option --step: not used with --monte-carlo (figures only)");
   const Progress progress = terminalProgress("simulate");
-  const auto plan = GuidancePlan::compute(mission, goptions, progress);
+  const auto plan = computePlanOf(mission, args.positional()[0], goptions, progress);
   const double steps = (plan->routes().back().t1_s - plan->routes().front().t0_s) / mission.simulation.step_s;
   const double runs = std::ceil(double(n) / shards);
   if (runs * steps > kMaxMonteCarloSteps)

@@ -40,3 +40,4 @@ add_test(NAME cli_fuzz_commands
          COMMAND cli_fuzz --work ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz_work --mutants 200 --simulations 8
                  ${VIZIR_CLI_FUZZ_CORPUS})
 set_tests_properties(cli_fuzz_commands PROPERTIES LABELS "fuzz;cli" TIMEOUT 900)
+vizir_use_test_fonts()  # cli_fuzz_commands is labelled cli

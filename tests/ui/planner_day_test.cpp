@@ -134,7 +134,7 @@ class PlannerDayTest : public QObject {
     const ComputeResultPtr res = w.computation()->result();
     QCOMPARE(res->routes.size(), size_t(4));
     QVERIFY(!res->routes[3].error.empty());
-    QVERIFY2(QString::fromStdString(res->routes[3].error).startsWith(QStringLiteral("/routes/3: ")),
+    QVERIFY2(QString::fromStdString(res->routes[3].error).startsWith(QStringLiteral("/routes/3 ('Route 4'): ")),
              res->routes[3].error.c_str());
     for (int k = 0; k < 3; ++k) QVERIFY2(res->routes[k].error.empty() && res->routes[k].simulation, res->routes[k].error.c_str());
     QVERIFY(res->ground_track.size() > 10);

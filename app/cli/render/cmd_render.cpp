@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "app/cli/command.hpp"
+#include "app/cli/plan_report.hpp"
 #include "app/cli/progress_printer.hpp"
 #include "app/cli/render/qt_headless.hpp"
 #include "core/guidance/guidance_plan.hpp"
@@ -90,7 +91,7 @@ int runRender(const std::vector<std::string>& argv) {
   GuidanceOptions options;
   options.only_route = args.optionalInteger("route", 0, 1 << 20);
   const Progress progress = terminalProgress("render");
-  const auto plan = GuidancePlan::compute(mission, options, progress);
+  const auto plan = computePlanOf(mission, args.positional()[0], options, progress);
   double first = 1e300, last = -1e300;
   for (const RouteGuidance& r : plan->routes()) first = std::min(first, r.t0_s), last = std::max(last, r.t1_s);
   const double t0 = args.number("from", first, 0.0, 1e9);

@@ -35,10 +35,12 @@ TEST(CcsdsKvn, NumbersAreStrictAndNameTheLine) {
 }
 
 TEST(CcsdsKvn, FrameClasses) {
-  for (const char* eci : {"EME2000", "GCRF", "ICRF", "J2000", "eme2000"}) EXPECT_EQ(classifyFrame(eci), FrameClass::Eci) << eci;
+  // Inertial frames, TEME and TOD included (turned into GCRF through ERFA, celestial_frames.hpp).
+  for (const char* eci : {"EME2000", "GCRF", "ICRF", "J2000", "eme2000", "TEME", "TOD"})
+    EXPECT_EQ(classifyFrame(eci), FrameClass::Eci) << eci;
   for (const char* ecef : {"ITRF2000", "ITRF-93", "ITRF"}) EXPECT_EQ(classifyFrame(ecef), FrameClass::Ecef) << ecef;
   for (const char* body : {"SC_BODY_1", "INSTRUMENT_1", "STAR_TRACKER_2"}) EXPECT_EQ(classifyFrame(body), FrameClass::Body) << body;
-  for (const char* other : {"TEME", "LVLH", ""}) EXPECT_EQ(classifyFrame(other), FrameClass::Unsupported) << other;
+  for (const char* other : {"LVLH", "RTN", ""}) EXPECT_EQ(classifyFrame(other), FrameClass::Unsupported) << other;
 }
 
 }  // namespace

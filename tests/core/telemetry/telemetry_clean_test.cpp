@@ -89,7 +89,8 @@ TEST(TelemetryClean, AttitudesAreNormalisedAndSignContinuous) {
   EXPECT_LT((s.q_body_from_eci[1].coeffs() - b.coeffs()).norm(), 1e-15);
   EXPECT_TRUE(said(ev, "zero quaternion, sample dropped", 3));
   EXPECT_TRUE(said(ev, "1 quaternion(s) not of unit norm"));
-  EXPECT_TRUE(said(ev, "1 quaternion sign flip(s)"));
+  // Flips are counted between neighbours as written (the dropped zero aside): 2a|-b and -b|a.
+  EXPECT_TRUE(said(ev, "2 quaternion sign flip(s)"));
 }
 
 TEST(TelemetryClean, ConflictingAttitudeRepeatSaysHowFar) {

@@ -33,6 +33,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/command.hpp"
+#include "fuzz_support.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -41,25 +42,8 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-/// splitmix64: the same sequence on every platform.
-struct Rng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  size_t below(size_t n) { return n == 0 ? 0 : static_cast<size_t>(next() % n); }
-  bool chance(int percent) { return below(100) < static_cast<size_t>(percent); }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using vizir::fuzz::Rng;
+using vizir::fuzz::readWholeFile;
 
 // ---- mutations ---------------------------------------------------------------------------------
 
@@ -257,7 +241,7 @@ Outcome run(const std::vector<std::string>& argv, const fs::path& work, double t
     if (WIFEXITED(status)) o.status = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
   }
-  o.err = slurp(err_file);
+  o.err = readWholeFile(err_file);
   return o;
 }
 
@@ -294,13 +278,13 @@ int main(int argc, char** argv) {
                          "[--timeout-s T] [--verbose] SCENARIO.json...\n");
     return 2;
   }
-  if (!seed) seed = std::random_device{}() ^ static_cast<uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+  if (!seed) seed = vizir::fuzz::freshSeed();
   std::printf("cli_fuzz: seed %llu (reproduce with VIZIR_FUZZ_SEED=%llu)\n", (unsigned long long)*seed,
               (unsigned long long)*seed);
   std::fflush(stdout);
   fs::create_directories(work);
   std::vector<std::string> corpus;
-  for (const std::string& in : inputs) corpus.push_back(slurp(in));
+  for (const std::string& in : inputs) corpus.push_back(readWholeFile(in));
 
   Rng rng{*seed};
   const fs::path scenario = work / "mutant.json";

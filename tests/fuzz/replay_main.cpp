@@ -15,21 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_support.hpp"
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
 namespace {
 
-/// splitmix64: the same sequence on every platform (std distributions are not portable).
-struct Rng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  size_t below(size_t n) { return n == 0 ? 0 : static_cast<size_t>(next() % n); }
-};
+using vizir::fuzz::Rng;
 
 const char* const kTokens[] = {
     "{", "}", "[", "]", ",", ":", "\"", "null", "true", "false", "0", "-0", "-1", "1e999",
@@ -43,13 +35,6 @@ const char* const kTokens[] = {
     "COVARIANCE_STOP\n", "EPOCH = ", "COMMENT ", "2016-12-31T23:59:60.5", "2000-366T00:00:00", "1e-320",
     "QUATERNION_TYPE = FIRST\n", "ATTITUDE_TYPE = SPIN\n", "REF_FRAME = TOD\n", "<", ">", "</", "<![CDATA[",
     "&amp;", ",", ",,", "nan", "inf"};
-
-std::string readFile(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string mutate(std::string s, Rng& rng) {
   const int steps = 1 + static_cast<int>(rng.below(4));
@@ -98,7 +83,7 @@ std::string mutate(std::string s, Rng& rng) {
 
 int main(int argc, char** argv) {
   size_t mutations = 20000;
-  uint64_t seed = std::random_device{}() * 0x100000000ULL + std::random_device{}();
+  uint64_t seed = vizir::fuzz::freshSeed();
   if (const char* env = std::getenv("VIZIR_FUZZ_SEED")) seed = std::strtoull(env, nullptr, 10);
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
@@ -118,9 +103,9 @@ int main(int argc, char** argv) {
       for (const auto& e : std::filesystem::recursive_directory_iterator(p))
         if (e.is_regular_file()) files.push_back(e.path());
       std::sort(files.begin(), files.end());  // directory order is not deterministic
-      for (const auto& f : files) corpus.push_back(readFile(f));
+      for (const auto& f : files) corpus.push_back(vizir::fuzz::readWholeFile(f));
     } else if (std::filesystem::is_regular_file(p)) {
-      corpus.push_back(readFile(p));
+      corpus.push_back(vizir::fuzz::readWholeFile(p));
     } else {
       std::fprintf(stderr, "%s: no such file or directory: %s\n", argv[0], in.c_str());
       return 2;

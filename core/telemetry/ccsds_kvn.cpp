@@ -11,13 +11,14 @@
 
 namespace vizir {
 namespace {
+bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+}  // namespace
+
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return {};
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
-bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
-}  // namespace
 
 std::string upper(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });

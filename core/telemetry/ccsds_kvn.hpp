@@ -35,6 +35,8 @@ std::vector<KvnLine> readKvnLines(const std::string& path);
 std::vector<KvnLine> kvnLinesOf(const std::string& text);
 std::vector<std::string> splitWords(const std::string& text);
 std::string upper(std::string s);
+/// The text without leading and trailing blanks (spaces, tabs, CR, LF).
+std::string trim(const std::string& s);
 
 /// InputError "path:line: message".
 [[noreturn]] void kvnError(const std::string& path, int line, const std::string& message);

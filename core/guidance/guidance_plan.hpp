@@ -72,6 +72,12 @@ struct RouteFailure {
 };
 
 struct GuidanceOptions {
+  /// The options of `--route N`: that route alone, every other option at its default.
+  static GuidanceOptions routeOnly(int index) {
+    GuidanceOptions o;
+    o.only_route = index;
+    return o;
+  }
   std::optional<int> only_route;  ///< compute one route only
   std::vector<int> left_out;      ///< routes not to compute (the caller says why: the window's invalid routes)
   double node_step_s = 0.5;       ///< spacing of the exact law evaluations

@@ -33,7 +33,7 @@ struct Wired {
     later.start_s = mission.routes[1].start_s + 5700.0;
     later.duration_s = 10.0;
     mission.routes.push_back(later);
-    plan = GuidancePlan::compute(mission, GuidanceOptions{1});
+    plan = GuidancePlan::compute(mission, GuidanceOptions::routeOnly(1));
   }
   ClosedLoop loop() const {
     ClosedLoopOptions o;

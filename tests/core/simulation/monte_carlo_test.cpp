@@ -11,7 +11,7 @@ namespace {
 
 struct Study {
   Mission mission = loadMission(std::string(VIZIR_SOURCE_DIR) + "/resources/missions/demo.json");
-  std::shared_ptr<const GuidancePlan> plan = GuidancePlan::compute(mission, GuidanceOptions{1});
+  std::shared_ptr<const GuidancePlan> plan = GuidancePlan::compute(mission, GuidanceOptions::routeOnly(1));
 };
 
 const Study& study() {

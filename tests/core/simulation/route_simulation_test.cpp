@@ -78,7 +78,7 @@ TEST(RouteSimulation, WithoutErrorsTheActualAttitudeIsTheGuidance) {
   m.spacecraft.max_torque_N_m = 10.0;
   m.spacecraft.min_torque_N_m = 0.0;
   m.disturbances.gravity_gradient = m.disturbances.aerodynamic = false;
-  const auto plan = GuidancePlan::compute(m, GuidanceOptions{1});
+  const auto plan = GuidancePlan::compute(m, GuidanceOptions::routeOnly(1));
   const RouteSimulation s = simulateRoute(m, *plan, plan->routes()[0]);
   for (const SimRow& r : s.rows) {
     const GuidanceSample g = plan->sample(plan->routes()[0], r.loop.t_s);
@@ -93,7 +93,7 @@ TEST(RouteSimulation, WithoutErrorsTheActualAttitudeIsTheGuidance) {
 TEST(RouteSimulation, InitialErrorsAreCorrectedAndCancelStops) {
   Mission m = demo().mission;
   m.simulation.initial_attitude_error_deg = {0.2, -0.1, 0.05};
-  const auto plan = GuidancePlan::compute(m, GuidanceOptions{1});
+  const auto plan = GuidancePlan::compute(m, GuidanceOptions::routeOnly(1));
   const RouteSimulation s = simulateRoute(m, *plan, plan->routes()[0]);
   EXPECT_NEAR(s.rows.front().loop.attitude_error_rad, std::sqrt(0.2 * 0.2 + 0.01 + 0.0025) * M_PI / 180, 1e-9);
   EXPECT_LT(s.rows.back().loop.attitude_error_rad, 1e-5);
@@ -107,7 +107,7 @@ TEST(RouteSimulation, UnstableGainsAreInputErrors) {
   m.controller.damping = std::nullopt;
   m.controller.k_a_N_m = 100.0;
   m.controller.k_w_N_m_s = 1.0;
-  const auto plan = GuidancePlan::compute(m, GuidanceOptions{1});
+  const auto plan = GuidancePlan::compute(m, GuidanceOptions::routeOnly(1));
   try {
     simulateRoute(m, *plan, plan->routes()[0]);
     FAIL();

@@ -170,14 +170,21 @@ TEST(TelemetryReplay, DuplicatesDisorderAndNansAreHandledAndReported) {
   }
 }
 
+/// --smooth none, every other option at its default.
+ReplayOptions unsmoothed() {
+  ReplayOptions o;
+  o.smooth = false;
+  return o;
+}
+
 TEST(TelemetryReplay, InterpolationErrorBetweenExactSamples) {
   // Noise-free samples every 10 s, --smooth none: the error between samples is the interpolant's.
-  const TelemetryReplay rp = TelemetryReplay::build(synth(10.0, 0.0, 0.0), ReplayOptions{false, {}, {}, {}});
+  const TelemetryReplay rp = TelemetryReplay::build(synth(10.0, 0.0, 0.0), unsmoothed());
   const Errors e = errors(rp, 5.0, 1195.0, 1.0);
   // Positions alone (no velocity): the C2 cubic spline of 001.
   Telemetry no_v = synth(10.0, 0.0, 0.0);
   for (TelemetrySample& s : no_v.samples) s.has_velocity = false;
-  const Errors ev = errors(TelemetryReplay::build(no_v, ReplayOptions{false, {}, {}, {}}), 5.0, 1195.0, 1.0);
+  const Errors ev = errors(TelemetryReplay::build(no_v, unsmoothed()), 5.0, 1195.0, 1.0);
   const Errors inner = errors(rp, 25.0, 1175.0, 1.0);  // away from the estimated end slopes
   std::printf("[ figures ] 10 s exact samples: orbit-aware position max %.3g m, spline-only position max %.3g m, "
               "attitude MRP spline max %.3g arcsec (%.3g arcsec beyond 25 s from the ends)\n", e.pos_max_m, ev.pos_max_m,

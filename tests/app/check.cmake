@@ -7,7 +7,7 @@ set(VIZIR_EXPECT_EXIT ${CMAKE_CURRENT_LIST_DIR}/expect_exit.cmake)
 function(vizir_cli_expect name rc stderr_regex)
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI} "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
-                   "-DEXPECT_STDERR=${stderr_regex}" -P ${VIZIR_EXPECT_EXIT})
+                   -DTEST_NAME=${name} "-DEXPECT_STDERR=${stderr_regex}" -P ${VIZIR_EXPECT_EXIT})
   set_tests_properties(${name} PROPERTIES LABELS cli)
 endfunction()
 

@@ -5,7 +5,7 @@ set(VIZIR_CCSDS ${PROJECT_SOURCE_DIR}/../shared/data/ccsds)
 function(vizir_cli_expect_ccsds name rc stderr_regex)
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -DCMD=${VIZIR_CLI} "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
-                   "-DEXPECT_STDERR=${stderr_regex}" -DREQUIRE=${VIZIR_CCSDS} -P ${VIZIR_EXPECT_EXIT})
+                   -DTEST_NAME=${name} "-DEXPECT_STDERR=${stderr_regex}" -DREQUIRE=${VIZIR_CCSDS} -P ${VIZIR_EXPECT_EXIT})
   set_tests_properties(${name} PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "VIZIR_SKIP:")
 endfunction()
 set(VIZIR_DEMO ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)

@@ -20,7 +20,9 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -215,7 +217,18 @@ struct Outcome {
 Outcome run(const std::vector<std::string>& argv, const fs::path& work, double timeout_s) {
   const fs::path out_file = work / "stdout.txt", err_file = work / "stderr.txt";
   std::fflush(nullptr);  // the child's freopen would write our buffered output again
-  const pid_t pid = ::fork();
+  pid_t pid = ::fork();
+  // A fork refused for lack of resources (EAGAIN on a loaded machine) is retried: waitpid(-1)
+  // below would otherwise reap any child, or none, and report a run that never happened.
+  for (int attempt = 0; pid < 0 && attempt < 50; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    pid = ::fork();
+  }
+  if (pid < 0) {
+    Outcome o;
+    o.err = std::string("fork failed: ") + std::strerror(errno);
+    return o;
+  }
   if (pid == 0) {
     std::freopen(out_file.c_str(), "w", stdout);
     std::freopen(err_file.c_str(), "w", stderr);
@@ -229,6 +242,10 @@ Outcome run(const std::vector<std::string>& argv, const fs::path& work, double t
   while (true) {
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
+    if (done < 0 && errno != EINTR) {  // the child is gone without a status: not a result
+      o.err = std::string("waitpid failed: ") + std::strerror(errno);
+      return o;
+    }
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout_s) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);
@@ -324,7 +341,14 @@ int main(int argc, char** argv) {
                                             (work / "guidance.csv").string()};
     const Outcome g = run(guidance, work, timeout_s);
     if (!expectClean(text, guidance, g)) continue;
-    if (c.status == 2 && g.status != 2) fail(text, guidance, g, "check refused the file, guidance did not");
+    if (c.status == 2 && g.status != 2) {
+      // Said with both runs repeated, so the report shows whether the disagreement is the code's
+      // (it repeats) or the run's (a resource failure of the machine, shown by its message).
+      const Outcome c2 = run(check, work, timeout_s), g2 = run(guidance, work, timeout_s);
+      fail(text, guidance, g,
+           "check refused the file, guidance did not (repeated: check " + describe(c2) + ", guidance " +
+               describe(g2) + (g2.err.empty() ? std::string() : ": " + g2.err.substr(0, 300)) + ")");
+    }
     guided_ok += g.status == 0;
     if (verbose && c.status == 0 && g.status == 2) {
       const fs::path kept = work / ("refused_" + std::to_string(i) + ".json");

@@ -141,4 +141,21 @@ int Args::integer(const std::string& key, int fallback, int min_value, int max_v
   return static_cast<int>(x);
 }
 
+std::pair<int, int> Args::shard(const std::string& key) const {
+  const auto text = value(key);
+  if (!text) return {0, 1};
+  const size_t slash = text->find('/');
+  auto bad = [&] { return InputError("option --" + key + ": '" + *text + "' is not i/n with 0 <= i < n"); };
+  if (slash == std::string::npos) throw bad();
+  try {
+    size_t a = 0, b = 0;
+    const int i = std::stoi(text->substr(0, slash), &a);
+    const int n = std::stoi(text->substr(slash + 1), &b);
+    if (a != slash || b != text->size() - slash - 1 || n < 1 || i < 0 || i >= n) throw bad();
+    return {i, n};
+  } catch (const std::logic_error&) {
+    throw bad();
+  }
+}
+
 }  // namespace vizir::cli

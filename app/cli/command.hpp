@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vizir::cli {
@@ -31,6 +32,9 @@ class Args {
     if (!has(key)) return std::nullopt;
     return integer(key, min_value, min_value, max_value);
   }
+  /// `--KEY i/n` (0 <= i < n): this run's part of a job split in n (Monte Carlo runs, frames);
+  /// {0, 1} when absent; InputError naming the option otherwise.
+  std::pair<int, int> shard(const std::string& key) const;
 
  private:
   std::vector<std::string> positional_;

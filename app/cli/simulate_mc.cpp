@@ -10,25 +10,6 @@
 #include "core/util/errors.hpp"
 
 namespace vizir::cli {
-namespace {
-
-// "--shard i/n", 0 <= i < n.
-std::pair<int, int> parseShard(const std::string& text) {
-  const size_t slash = text.find('/');
-  auto bad = [&] { return InputError("option --shard: '" + text + "' is not i/n with 0 <= i < n"); };
-  if (slash == std::string::npos) throw bad();
-  try {
-    size_t a = 0, b = 0;
-    const int i = std::stoi(text.substr(0, slash), &a);
-    const int n = std::stoi(text.substr(slash + 1), &b);
-    if (a != slash || b != text.size() - slash - 1 || n < 1 || i < 0 || i >= n) throw bad();
-    return {i, n};
-  } catch (const std::logic_error&) {
-    throw bad();
-  }
-}
-
-}  // namespace
 
 std::set<std::string> simulateValueOptions() {
   return {"out", "step", "route", "summary", "monte-carlo", "seed", "shard", "threads",
@@ -57,7 +38,7 @@ int runMonteCarlo(const Args& args, const Mission& mission, const GuidanceOption
                   RunFiles& files, const std::string& out_path) {
   const long n = args.integer("monte-carlo", 0, 1, 1000000);
   const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 2147483647));
-  auto [shard, shards] = args.has("shard") ? parseShard(*args.value("shard")) : std::pair<int, int>{0, 1};
+  auto [shard, shards] = args.shard("shard");
   MonteCarloSpread spread;
   spread.inertia_error_fraction = args.number("inertia-spread", spread.inertia_error_fraction, 0.0, 0.5);
   spread.attitude_error_deg = args.number("attitude-spread-deg", spread.attitude_error_deg, 0.0, 90.0);

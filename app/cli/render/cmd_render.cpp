@@ -5,6 +5,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -70,7 +71,7 @@ render::ViewSettings viewFor(const Mission& mission, const std::optional<std::st
 }
 
 int runRender(const std::vector<std::string>& argv) {
-  const Args args(argv, {"from", "to", "fps", "size", "view", "out", "video", "route"}, {"bench"});
+  const Args args(argv, {"from", "to", "fps", "size", "view", "out", "video", "route", "shard"}, {"bench"});
   if (args.positional().size() != 1)
     throw InputError("usage: vizir-cli render SCENARIO --out DIR (see --help)");
   RunFiles files;
@@ -103,6 +104,13 @@ int runRender(const std::vector<std::string>& argv) {
                      " frames, beyond the limit of " +
                      std::to_string(static_cast<long long>(kMaxRenderFrames)) + " (README, Limits)");
   const int frames = static_cast<int>(frame_count);
+  // --shard i/n: the i-th of n contiguous time ranges of the same frames, under the same names
+  // (frame_K.png, K counted from --from), so the shards' folders together are the whole run.
+  const auto [shard, shards] = args.shard("shard");
+  if (shards > 1 && args.has("video"))
+    throw InputError("--video and --shard: encode the video once the shards' frames are together");
+  const int k_begin = static_cast<int>(int64_t(frames) * shard / shards);
+  const int k_end = static_cast<int>(int64_t(frames) * (shard + 1) / shards);
 
   auto app = makeHeadlessApplication();
   std::error_code ec;
@@ -117,7 +125,7 @@ int runRender(const std::vector<std::string>& argv) {
   std::deque<QFuture<void>> inflight;
   const auto start = std::chrono::steady_clock::now();
   double render_s = 0.0;
-  for (int k = 0; k < frames; ++k) {
+  for (int k = k_begin; k < k_end; ++k) {
     const double t = t0 + k / fps;
     render::SceneState scene = builder.at(t);
     const auto r0 = std::chrono::steady_clock::now();
@@ -130,7 +138,8 @@ int runRender(const std::vector<std::string>& argv) {
       inflight.front().waitForFinished();  // rethrows an encoder's exception
       inflight.pop_front();
     }
-    progress(double(k + 1) / frames, "frame " + std::to_string(k + 1) + "/" + std::to_string(frames));
+    progress(double(k + 1 - k_begin) / (k_end - k_begin),
+             "frame " + std::to_string(k + 1 - k_begin) + "/" + std::to_string(k_end - k_begin));
   }
   for (auto& f : inflight) f.waitForFinished();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -138,7 +147,8 @@ int runRender(const std::vector<std::string>& argv) {
   if (args.has("bench"))
     std::printf("render: %d frames %dx%d in %.2f s: %.1f frames/s including PNG "
                 "(rendering %.1f ms/frame; %s)\n",
-                frames, size.width(), size.height(), wall, frames / wall, 1e3 * render_s / frames,
+                k_end - k_begin, size.width(), size.height(), wall, (k_end - k_begin) / wall,
+                1e3 * render_s / std::max(1, k_end - k_begin),
                 renderer.glDescription().toStdString().c_str());
   if (video) {
     const std::string tmp = *video + ".tmp.mp4";
@@ -159,7 +169,7 @@ const CommandRegistration kRender{Command{
     "render", "headless frames of the 3D animation (PNG, optional mp4 through ffmpeg)",
     "usage: vizir-cli render SCENARIO --out DIR [--from T0] [--to T1] [--fps F] [--size WxH]\n"
     "                        [--view orbit|chase|sensor|free] [--route N] [--video out.mp4]\n"
-    "                        [--bench]\n\n"
+    "                        [--shard i/n] [--bench]\n\n"
     "Renders the 3D animation (Earth lit by the Sun, orbit, ground track, satellite, line of\n"
     "sight, footprints, swath coloured by smear, routes, overlay) from T0 to T1 (seconds after\n"
     "the epoch; default: the routes' span) at F frames per second (default 25) into\n"
@@ -168,7 +178,9 @@ const CommandRegistration kRender{Command{
     "camera values when the kind is the scenario's own (free: only then). No X server or GPU is\n"
     "needed: the project's osmesa Qt platform is loaded from <exe>/../plugins/platforms unless\n"
     "QT_QPA_PLATFORM is set. PNG encoding runs on worker threads. --video encodes the frames\n"
-    "with ffmpeg (exit 2 when ffmpeg is not installed). --bench prints frames per second.\n",
+    "with ffmpeg (exit 2 when ffmpeg is not installed). --shard i/n renders only the i-th of n\n"
+    "contiguous time ranges of those frames, with the same names (scripts/cluster/ runs the\n"
+    "shards under GNU parallel or a Slurm job array). --bench prints frames per second.\n",
     runRender}};
 
 }  // namespace

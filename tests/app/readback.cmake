@@ -2,7 +2,7 @@
 # only): interfaces.md's column names and keys, KVN structure, and values recomputed by another
 # route (boresight ground points, rates from quaternions, the fit's polynomials evaluated, the
 # CCSDS files against the CSV). python3 comes with scripts/setup.sh.
-foreach(mode guidance represent imv-map summary oem aem replay)
+foreach(mode guidance represent imv-map summary oem aem replay czml kml)
   add_test(NAME cli.readback.${mode}
            COMMAND ${CMAKE_COMMAND} -DCLI=${VIZIR_CLI} -DPY=${VIZIR_PYTHON3} -DMODE=${mode}
                    -DDEMO=${PROJECT_SOURCE_DIR}/resources/missions/demo.json

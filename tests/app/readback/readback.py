@@ -14,6 +14,13 @@ the names of spec/interfaces.md and recomputes values by a route of its own:
   oem OEM CSV / aem AEM CSV  KVN structure (ODM/ADM keywords, blocks, epochs in order inside
                           START/STOP_TIME), and the states/attitudes equal the CSV's rows
   replay CSV              columns, time_utc against t_s, unit quaternions, v = d r/dt
+  czml CZML OEM CSV SCENARIO  CZML structure (document packet and clock first, INERTIAL
+                          positions, unitQuaternion [X, Y, Z, W] samples); the positions equal
+                          the OEM's; the orientation takes the body's boresight (through the
+                          scenario's mount) to the guidance's ECEF boresight; each route's
+                          polyline is its guidance targets
+  kml KML CZML            KML 2.2 structure (namespaces, closed rings, coordinates in range,
+                          TimeSpans in order), the same routes and swaths as the CZML
 
 Exit 0 and "ok: ..." or exit 1 with the reason."""
 import csv
@@ -360,10 +367,133 @@ def check_replay(path):
     return f"{len(rows)} rows; time_utc = t_s within {worst_t:.2g} s; v within {worst_v:.2g} m/s"
 
 
+def iso_seconds(text):
+    """UTC ISO 8601 (optional Z, any number of decimals) to POSIX seconds (no leap second)."""
+    text = text.rstrip("Z")
+    whole, _, frac = text.partition(".")
+    t = datetime.datetime.strptime(whole, "%Y-%m-%dT%H:%M:%S").replace(tzinfo=datetime.timezone.utc)
+    return t.timestamp() + (float("0." + frac) if frac else 0.0)
+
+
+def check_czml(path, oem_path, csv_path, scenario):
+    with open(path) as f:
+        doc = json.load(f)
+    need(isinstance(doc, list) and doc, f"{path}: not a JSON array of packets")
+    need(doc[0].get("id") == "document" and doc[0].get("version") == "1.0", f"{path}: no document packet first")
+    begin, end = (iso_seconds(x) for x in doc[0]["clock"]["interval"].split("/"))
+    need(begin < end, f"{path}: the clock's interval is empty")
+    ids = [p.get("id") for p in doc]
+    need(len(ids) == len(set(ids)), f"{path}: packet ids repeat")
+    sat = next(p for p in doc if p.get("id") == "satellite")
+    pos = sat["position"]
+    need(pos["referenceFrame"] == "INERTIAL", f"{path}: positions not INERTIAL")
+    epoch = iso_seconds(pos["epoch"])
+    c = pos["cartesian"]
+    need(len(c) % 4 == 0 and len(c) >= 8, f"{path}: cartesian samples are not [t, x, y, z]...")
+    samples = {round(c[i], 6): c[i + 1:i + 4] for i in range(0, len(c), 4)}
+    times = [c[i] for i in range(0, len(c), 4)]
+    need(all(a < b for a, b in zip(times, times[1:])), f"{path}: position times not increasing")
+    need(abs(epoch + times[0] - begin) < 1e-3, f"{path}: positions do not start with the clock")
+    # The OEM of `guidance --format oem` (GCRF, km) at the times both hold.
+    common, worst_r = 0, 0.0
+    oem_epoch0 = None
+    for line in open(oem_path):
+        parts = line.split()
+        if len(parts) == 7 and parts[0][:4].isdigit() and "T" in parts[0]:
+            t = iso_seconds(parts[0]) - epoch
+            key = round(t, 6)
+            if key in samples:
+                r = [float(x) * 1e3 for x in parts[1:4]]
+                worst_r = max(worst_r, norm([a - b for a, b in zip(r, samples[key])]))
+                common += 1
+    need(common >= 5, f"{path}: only {common} position times in common with {oem_path}")
+    need(worst_r < 1e-3, f"{path}: positions differ from the OEM's by {worst_r:.3g} m")
+    # Orientation: [X, Y, Z, W], body to Earth-fixed axes (CZML's Orientation).
+    o = sat["orientation"]["unitQuaternion"]
+    need(len(o) % 5 == 0, f"{path}: unitQuaternion samples are not [t, x, y, z, w]...")
+    att = {round(o[i], 6): [o[i + 4], o[i + 1], o[i + 2], o[i + 3]] for i in range(0, len(o), 5)}  # -> (w, x, y, z)
+    with open(scenario) as f:
+        mount = json.load(f).get("camera", {}).get("mount_quat_cam_from_body", [1, 0, 0, 0])
+    boresight_body = rotate(qconj(mount), [0.0, 0.0, 1.0])
+    header, rows = read_csv(csv_path, GUIDANCE_COLUMNS)
+    checked, worst_q = 0, 0.0
+    for row in rows:
+        key = round(num(row, "t_s"), 6)
+        if key not in att:
+            continue
+        q = att[key]
+        worst_q = max(worst_q, abs(norm(q) - 1.0))
+        got = rotate(q, boresight_body)
+        want = rotate(qconj(quat(row, "q_cam_from_ecef")), [0.0, 0.0, 1.0])
+        worst_q = max(worst_q, norm([a - b for a, b in zip(got, want)]))
+        checked += 1
+    need(checked >= 10, f"{path}: only {checked} attitudes at the guidance's times")
+    need(worst_q < 1e-9, f"{path}: the orientation misses the guidance's boresight by {worst_q:.3g}")
+    # Each route's polyline: the guidance's targets of that route.
+    routes = [p for p in doc if str(p.get("id", "")).startswith("route_") and "polyline" in p]
+    need(routes, f"{path}: no route polyline")
+    worst_t = 0.0
+    for p in routes:
+        index = p["id"].split("_")[1]
+        deg = p["polyline"]["positions"]["cartographicDegrees"]
+        targets = [(num(r, "target_lon_deg"), num(r, "target_lat_deg")) for r in rows
+                   if r["route"] == index and r["target_lat_deg"] != ""]
+        need(targets, f"{path}: route {index} has no guidance rows")
+        for lon, lat in (targets[0], targets[-1]):
+            best = min(math.hypot(((deg[i] - lon + 180) % 360) - 180, deg[i + 1] - lat) for i in range(0, len(deg), 3))
+            worst_t = max(worst_t, best)
+    need(worst_t < 1e-6, f"{path}: a route's polyline ends {worst_t:.3g} deg from its targets")
+    swaths = [p for p in doc if "_swath_" in str(p.get("id", ""))]
+    need(swaths, f"{path}: no swath polygon")
+    for p in swaths:
+        ring = p["polygon"]["positions"]["cartographicDegrees"]
+        need(len(ring) >= 12 and len(ring) % 3 == 0, f"{path}: {p['id']}: a polygon of fewer than 4 points")
+        rgba = p["polygon"]["material"]["solidColor"]["color"]["rgba"]
+        need(len(rgba) == 4 and all(0 <= x <= 255 for x in rgba), f"{path}: {p['id']}: bad colour")
+    return (f"{len(doc)} packets, positions = OEM to {worst_r:.2g} m at {common} times, "
+            f"orientation = guidance boresight to {worst_q:.2g} at {checked} times, {len(routes)} routes, "
+            f"{len(swaths)} swath polygons")
+
+
+def check_kml(path, czml_path):
+    import xml.etree.ElementTree as ET
+    ns = {"k": "http://www.opengis.net/kml/2.2", "gx": "http://www.google.com/kml/ext/2.2"}
+    root = ET.parse(path).getroot()
+    need(root.tag == "{http://www.opengis.net/kml/2.2}kml", f"{path}: the root is not KML 2.2")
+    docs = root.findall("k:Document", ns)
+    need(len(docs) == 1, f"{path}: not one Document")
+    for span in root.iter("{http://www.opengis.net/kml/2.2}TimeSpan"):
+        b, e = (iso_seconds(span.find(f"k:{x}", ns).text) for x in ("begin", "end"))
+        need(b <= e, f"{path}: a TimeSpan ends before it begins")
+    for coords in root.iter("{http://www.opengis.net/kml/2.2}coordinates"):
+        pts = [tuple(float(v) for v in p.split(",")) for p in coords.text.split()]
+        need(pts, f"{path}: empty coordinates")
+        need(all(-180 <= lon <= 180 and -90 <= lat <= 90 for lon, lat, _ in pts), f"{path}: a point out of range")
+    rings = list(root.iter("{http://www.opengis.net/kml/2.2}LinearRing"))
+    for ring in rings:
+        pts = ring.find("k:coordinates", ns).text.split()
+        need(len(pts) >= 4 and pts[0] == pts[-1], f"{path}: a ring is not closed")
+    track = root.find(".//gx:Track", ns)
+    need(track is not None, f"{path}: no satellite track")
+    whens, coords = track.findall("k:when", ns), track.findall("gx:coord", ns)
+    need(len(whens) == len(coords) > 1, f"{path}: gx:Track has {len(whens)} times for {len(coords)} points")
+    heights = [float(c.text.split()[2]) for c in coords]
+    need(all(1e5 < h < 5e7 for h in heights), f"{path}: the satellite is not in orbit: {min(heights):.0f} m")
+    with open(czml_path) as f:
+        czml = json.load(f)
+    czml_routes = sum(1 for p in czml if str(p.get("id", "")).startswith("route_") and "polyline" in p)
+    czml_swaths = sum(1 for p in czml if "_swath_" in str(p.get("id", "")))
+    routes_folder = next(f for f in docs[0].findall("k:Folder", ns) if f.find("k:name", ns).text == "Routes")
+    need(len(routes_folder.findall("k:Folder", ns)) == czml_routes, f"{path}: not the CZML's {czml_routes} routes")
+    need(len(rings) == czml_swaths, f"{path}: {len(rings)} swath rings, the CZML has {czml_swaths}")
+    return f"{czml_routes} routes, {len(rings)} swath rings, a track of {len(coords)} points at {min(heights) / 1e3:.0f}-{max(heights) / 1e3:.0f} km"
+
+
 def main(argv):
     checks = {"guidance": check_guidance, "represent": check_represent, "imv-map": check_imv_map,
               "summary": check_summary, "replay": check_replay,
-              "oem": lambda p, c: check_ccsds(p, c, "oem"), "aem": lambda p, c: check_ccsds(p, c, "aem")}
+              "oem": lambda p, c: check_ccsds(p, c, "oem"), "aem": lambda p, c: check_ccsds(p, c, "aem"),
+              "czml": check_czml, "kml": check_kml}
     if len(argv) < 2 or argv[1] not in checks:
         print(__doc__)
         return 2

@@ -1,0 +1,18 @@
+# cmake -DCLI=vizir-cli -DNODE=node -DDEMO=demo.json -DCESIUM=tests/cesium -DWORK=dir -P czml_cesium.cmake
+# Writes the demo's CZML and loads it with CesiumJS (tests/cesium/czml_load.mjs).
+if(NOT NODE OR NOT EXISTS "${CESIUM}/node_modules/cesium")
+  message(STATUS "VIZIR_SKIP: CesiumJS is not installed in ${CESIUM} (scripts/setup.sh does it when npm is there)")
+  return()
+endif()
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+execute_process(COMMAND ${CLI} czml ${DEMO} --out ${WORK}/demo.czml RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "vizir-cli czml: exit ${rc}\n${err}")
+endif()
+execute_process(COMMAND ${NODE} ${CESIUM}/czml_load.mjs ${WORK}/demo.czml RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "czml_load.mjs: exit ${rc}\n${out}${err}")
+endif()
+string(STRIP "${out}" out)
+message(STATUS "${out}")

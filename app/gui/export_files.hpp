@@ -15,4 +15,9 @@ namespace vizir::gui {
 int exportComputation(const vizir::ui::ComputeResultPtr& result, const QString& mission_path,
                       const QString& dir);
 
+/// `vizir M.json --report DIR [--monte-carlo N] [--seed S]`: ui/report/report_writer's report
+/// of the window's computation; progress on stderr. Exit status 0, 2 (bad input), 1.
+int exportReport(const vizir::ui::ComputeResultPtr& result, const QString& mission_path, const QString& dir,
+                 long monte_carlo_runs, unsigned long long seed);
+
 }  // namespace vizir::gui

@@ -12,6 +12,9 @@
 // --export DIR: batch; computes as --screenshot does and writes DIR/guidance.csv, sim.csv and
 // summary.json from that computation (export_files.hpp), then exits (after the screenshots, if
 // asked too).
+// --report DIR [--monte-carlo N] [--seed S]: batch; computes as --export does and writes the
+// reviewer's report DIR/report.html and DIR/report.pdf (ui/report/report_writer.hpp); vizir-cli
+// report runs this.
 // Batch runs without a display use the project's osmesa platform (OpenGL for the 3D view).
 #include <QApplication>
 #include <QDockWidget>
@@ -82,7 +85,7 @@ std::optional<QSize> parseSize(const QString& s) {
 
 bool batchRequested(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
-    for (const char* opt : {"--screenshot", "--screenshot-3d", "--bench-3d", "--export"})
+    for (const char* opt : {"--screenshot", "--screenshot-3d", "--bench-3d", "--export", "--report"})
       if (std::strncmp(argv[i], opt, std::strlen(opt)) == 0) return true;
   return false;
 }
@@ -131,7 +134,17 @@ int main(int argc, char** argv) {
       QStringLiteral("Write DIR/guidance.csv, DIR/sim.csv and DIR/summary.json from the window's "
                      "computation (as vizir-cli guidance and simulate --step 0.5 --summary) and exit."),
       QStringLiteral("DIR"));
-  parser.addOptions({shotOpt, timeOpt, sizeOpt, show3dOpt, shot3dOpt, bench3dOpt, telemetryOpt, exportOpt});
+  const QCommandLineOption reportOpt(
+      QStringLiteral("report"),
+      QStringLiteral("Write DIR/report.html and DIR/report.pdf of the window's computation and exit."),
+      QStringLiteral("DIR"));
+  const QCommandLineOption mcOpt(QStringLiteral("monte-carlo"),
+                                 QStringLiteral("With --report: a Monte Carlo study of N runs in the report."),
+                                 QStringLiteral("N"), QStringLiteral("0"));
+  const QCommandLineOption seedOpt(QStringLiteral("seed"), QStringLiteral("With --monte-carlo: the base seed [1]."),
+                                   QStringLiteral("S"), QStringLiteral("1"));
+  parser.addOptions({shotOpt, timeOpt, sizeOpt, show3dOpt, shot3dOpt, bench3dOpt, telemetryOpt, exportOpt, reportOpt,
+                     mcOpt, seedOpt});
   if (!parser.parse(QApplication::arguments())) {
     printErr(QStringLiteral("vizir: ") + parser.errorText());
     return kExitBadInput;
@@ -169,9 +182,20 @@ int main(int argc, char** argv) {
     const QSize benchSize = parser.isSet(sizeOpt) ? *size : QSize(1280, 720);
     return vizir::gui::runBench3d(pos.first(), seconds, benchSize, atTime);
   }
-  const bool batch = parser.isSet(shotOpt) || parser.isSet(shot3dOpt) || parser.isSet(exportOpt);
+  const bool batch = parser.isSet(shotOpt) || parser.isSet(shot3dOpt) || parser.isSet(exportOpt) || parser.isSet(reportOpt);
   if (parser.isSet(exportOpt) && pos.size() != 1) {
     printErr(QStringLiteral("vizir: --export DIR needs one mission file"));
+    return kExitBadInput;
+  }
+  if (parser.isSet(reportOpt) && pos.size() != 1) {
+    printErr(QStringLiteral("vizir: --report DIR needs one mission file"));
+    return kExitBadInput;
+  }
+  bool mc_ok = false, seed_ok = false;
+  const long mc_runs = parser.value(mcOpt).toLong(&mc_ok);
+  const unsigned long long seed = parser.value(seedOpt).toULongLong(&seed_ok);
+  if (!mc_ok || mc_runs < 0 || mc_runs > 1000000 || !seed_ok) {
+    printErr(QStringLiteral("vizir: --monte-carlo N (0..1000000) and --seed S (a whole number >= 0)"));
     return kExitBadInput;
   }
 
@@ -192,6 +216,11 @@ int main(int argc, char** argv) {
   if (parser.isSet(exportOpt)) {
     const int status = vizir::gui::exportComputation(w.computation()->result(), pos.first(),
                                                      parser.value(exportOpt));
+    if (status != 0 || (!parser.isSet(shotOpt) && !parser.isSet(shot3dOpt) && !parser.isSet(reportOpt))) return status;
+  }
+  if (parser.isSet(reportOpt)) {
+    const int status = vizir::gui::exportReport(w.computation()->result(), pos.first(), parser.value(reportOpt),
+                                                mc_runs, seed);
     if (status != 0 || (!parser.isSet(shotOpt) && !parser.isSet(shot3dOpt))) return status;
   }
   if (atTime) w.setMissionTime(atTime);

@@ -1,3 +1,4 @@
+#include "ui/report/report_writer.hpp"
 #include "ui/main_window/main_window.hpp"
 
 #include <QAction>
@@ -13,6 +14,8 @@
 #include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
+#include <atomic>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QScreen>
@@ -209,6 +212,7 @@ void MainWindow::createMenus() {
   file->addSeparator();
   importAct_ = file->addAction(tr("&Import Routes (GeoJSON)…"), this, &MainWindow::importGeoJson);
   exportAct_ = file->addAction(tr("&Export Routes (GeoJSON)…"), this, &MainWindow::exportGeoJson);
+  file->addAction(tr("Export &Report (HTML, PDF)…"), this, &MainWindow::exportReport);
   file->addSeparator();
   file->addAction(quitAct_);
 
@@ -694,6 +698,40 @@ void MainWindow::exportGeoJson() {
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".geojson");
   exportGeoJsonFile(path);
+}
+
+void MainWindow::exportReport() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Export Report into a folder"));
+  if (!dir.isEmpty()) exportReportTo(dir);
+}
+
+bool MainWindow::exportReportTo(const QString& dir) {
+  // The report draws with widgets, so it is made here; the progress dialog keeps the window
+  // painted between its steps and its Cancel stops it (nothing is written then).
+  QProgressDialog dialog(tr("Writing the report…"), tr("Cancel"), 0, 100, this);
+  dialog.setWindowModality(Qt::WindowModal);
+  dialog.setMinimumDuration(300);
+  std::atomic<bool> cancel{false};
+  Progress progress;
+  progress.cancel = &cancel;
+  progress.report = [&](double fraction, const std::string& stage) {
+    dialog.setValue(static_cast<int>(100 * fraction));
+    dialog.setLabelText(tr("Writing the report: %1").arg(QString::fromStdString(stage)));
+    QApplication::processEvents();
+    if (dialog.wasCanceled()) cancel = true;
+  };
+  const QString mission = doc_->path().isEmpty() ? tr("unsaved mission") : doc_->path();
+  try {
+    writeReport(compute_->result(), mission.toStdString(), dir.toStdString(), ReportOptions{}, progress);
+    log(tr("Wrote the report %1/report.html and report.pdf").arg(dir));
+    return true;
+  } catch (const Cancelled&) {
+    log(tr("Report cancelled: nothing written"));
+  } catch (const std::exception& e) {
+    log(QString::fromStdString(e.what()));
+    prompts_->reportErrors(this, tr("Cannot write the report."), {QString::fromStdString(e.what())});
+  }
+  return false;
 }
 
 bool MainWindow::importGeoJsonFile(const QString& path) {

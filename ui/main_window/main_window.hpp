@@ -111,6 +111,10 @@ class MainWindow : public QMainWindow {
   /// error, changing nothing.
   bool importGeoJsonFile(const QString& path);
   bool exportGeoJsonFile(const QString& path);
+  void exportReport();
+  /// File > Export Report into `dir` (ui/report/report_writer) with a cancellable progress
+  /// dialog; reports and returns false on error or cancel.
+  bool exportReportTo(const QString& dir);
 
  protected:
   void closeEvent(QCloseEvent* event) override;

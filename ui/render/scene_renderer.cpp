@@ -175,6 +175,15 @@ QImage SceneRenderer::render(const SceneState& scene, const ViewSettings& view) 
   return out;
 }
 
+bool openGlAvailable() {
+  QOffscreenSurface surface;
+  surface.setFormat(QSurfaceFormat::defaultFormat());
+  surface.create();
+  QOpenGLContext ctx;
+  ctx.setFormat(QSurfaceFormat::defaultFormat());
+  return surface.isValid() && ctx.create() && ctx.makeCurrent(&surface);
+}
+
 QString SceneRenderer::glDescription() const {
   QOpenGLContext ctx;
   ctx.setFormat(QSurfaceFormat::defaultFormat());

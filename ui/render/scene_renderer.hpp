@@ -22,6 +22,10 @@ namespace vizir::render {
 /// the QGuiApplication is created.
 void prepareRenderEnvironment();
 
+/// True when this platform gives an OpenGL context (osmesa, xcb; not offscreen): without one a
+/// SceneRenderer draws nothing.
+bool openGlAvailable();
+
 class SceneRenderer : public QObject {
   Q_OBJECT
  public:

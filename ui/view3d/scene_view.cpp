@@ -22,15 +22,6 @@
 namespace vizir::ui {
 namespace {
 
-bool probeOpenGl() {
-  QOffscreenSurface surface;
-  surface.setFormat(QSurfaceFormat::defaultFormat());
-  surface.create();
-  QOpenGLContext ctx;
-  ctx.setFormat(QSurfaceFormat::defaultFormat());
-  return surface.isValid() && ctx.create() && ctx.makeCurrent(&surface);
-}
-
 constexpr render::ViewKind kViews[] = {render::ViewKind::Orbit, render::ViewKind::Chase,
                                        render::ViewKind::Sensor, render::ViewKind::Free};
 
@@ -43,7 +34,7 @@ render::ViewSettings defaultsFor(render::ViewKind kind) {
 
 }  // namespace
 
-SceneView::SceneView(QWidget* parent) : QWidget(parent), gl_(probeOpenGl()) {
+SceneView::SceneView(QWidget* parent) : QWidget(parent), gl_(render::openGlAvailable()) {
   setObjectName(QStringLiteral("sceneView"));
   setMinimumSize(320, 200);
   bar_ = new QWidget(this);

@@ -19,6 +19,10 @@ the names of spec/interfaces.md and recomputes values by a route of its own:
                           the OEM's; the orientation takes the body's boresight (through the
                           scenario's mount) to the guidance's ECEF boresight; each route's
                           polyline is its guidance targets
+  report DIR CSV          report.html: the routes' table (one row a route, verdicts), every
+                          picture it shows beside it and a PNG, the guidance smear column =
+                          the max of guidance.csv's smear_max_px on the route's rows, the Monte
+                          Carlo table; report.pdf a PDF of several pages
   kml KML CZML            KML 2.2 structure (namespaces, closed rings, coordinates in range,
                           TimeSpans in order), the same routes and swaths as the CZML
 
@@ -489,11 +493,77 @@ def check_kml(path, czml_path):
     return f"{czml_routes} routes, {len(rings)} swath rings, a track of {len(coords)} points at {min(heights) / 1e3:.0f}-{max(heights) / 1e3:.0f} km"
 
 
+def check_report(folder, csv_path):
+    import html.parser
+    import os
+    import struct
+
+    class Tables(html.parser.HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.tables, self.images, self.cell = [], [], None
+
+        def handle_starttag(self, tag, attrs):
+            a = dict(attrs)
+            if tag == "table":
+                self.tables.append([])
+            elif tag == "tr" and self.tables:
+                self.tables[-1].append([])
+            elif tag in ("td", "th"):
+                self.cell = ""
+            elif tag == "img":
+                self.images.append(a.get("src", ""))
+
+        def handle_endtag(self, tag):
+            if tag in ("td", "th") and self.cell is not None and self.tables and self.tables[-1]:
+                self.tables[-1][-1].append(self.cell.strip())
+                self.cell = None
+
+        def handle_data(self, data):
+            if self.cell is not None:
+                self.cell += data
+
+    page = Tables()
+    with open(os.path.join(folder, "report.html"), encoding="utf-8") as f:
+        page.feed(f.read())
+    need(page.tables, f"{folder}/report.html: no table")
+    routes = page.tables[0]
+    need(routes[0][:4] == ["#", "name", "kind", "law"] and routes[0][-1] == "verdict",
+         f"{folder}/report.html: the first table is not the routes' table: {routes[0]}")
+    header, rows = read_csv(csv_path, GUIDANCE_COLUMNS)
+    files = {r["route"] for r in rows if r["route"] != "-1"}
+    need(len(routes) - 1 == len(files), f"{folder}: {len(routes) - 1} routes in the table, {len(files)} in the guidance")
+    col = routes[0].index("guidance smear, px")
+    for row in routes[1:]:
+        need(row[-1] in ("pass", "marginal", "fail", "no answer"), f"{folder}: verdict '{row[-1]}'")
+        smear = max(float(r["smear_max_px"]) for r in rows if r["route"] == row[0])
+        shown = float(row[col])
+        need(abs(shown - smear) <= 5e-3 * max(1.0, smear), f"{folder}: route {row[0]}: smear {shown} in the report, {smear} in guidance.csv")
+    need(len(page.images) >= 4 * len(files), f"{folder}: {len(page.images)} pictures for {len(files)} routes")
+    for src in page.images:
+        path = os.path.join(folder, src)
+        need(os.path.isfile(path), f"{folder}: the picture {src} is not beside the report")
+        with open(path, "rb") as f:
+            head = f.read(24)
+        need(head[:8] == b"\x89PNG\r\n\x1a\n", f"{path}: not a PNG")
+        w, h = struct.unpack(">II", head[16:24])
+        need(w >= 200 and h >= 100, f"{path}: {w}x{h} is too small to read")
+    mc = [t for t in page.tables if t and t[0][:2] == ["figure", "mean"]]
+    need(mc and len(mc[0]) > 3, f"{folder}: no Monte Carlo table")
+    with open(os.path.join(folder, "report.pdf"), "rb") as f:
+        pdf = f.read()
+    need(pdf.startswith(b"%PDF-") and pdf.rstrip().endswith(b"%%EOF"), f"{folder}/report.pdf: not a PDF")
+    pages = pdf.count(b"/Type /Page\n") + pdf.count(b"/Type /Page ") + pdf.count(b"/Type/Page")
+    need(pages >= 2, f"{folder}/report.pdf: {pages} page(s)")
+    return (f"{len(routes) - 1} routes (smear = guidance.csv's), {len(page.images)} pictures, "
+            f"Monte Carlo {len(mc[0]) - 1} figures, PDF {len(pdf) // 1024} KiB, {pages} pages")
+
+
 def main(argv):
     checks = {"guidance": check_guidance, "represent": check_represent, "imv-map": check_imv_map,
               "summary": check_summary, "replay": check_replay,
               "oem": lambda p, c: check_ccsds(p, c, "oem"), "aem": lambda p, c: check_ccsds(p, c, "aem"),
-              "czml": check_czml, "kml": check_kml}
+              "czml": check_czml, "kml": check_kml, "report": check_report}
     if len(argv) < 2 or argv[1] not in checks:
         print(__doc__)
         return 2

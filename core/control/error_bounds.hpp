@@ -11,7 +11,7 @@
 //   underdamped (gamma < w_i), c = coth(pi k_w / (2 sqrt(8 k_a J - k_w^2))):
 //     |a| <= M_max c / (2 k_a),
 //     |a'| <= M_max / sqrt(2 J k_a) exp(-k_w / sqrt(8 k_a J - k_w^2) arccos(k_w / sqrt(8 k_a J))) (1 + c)
-// (re-derived here; they agree with 000 §3.3 and models.md §6. The seed's last step of the
+// (re-derived here; they agree with 000 §3.3 and doc/models.md §9. The seed's last step of the
 // underdamped rate bound is written "<=" but is an equality: the integral over [-theta, 0] equals
 // 1/(1 + a^2) exactly because a sin(theta) = cos(theta).)
 //

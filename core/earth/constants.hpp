@@ -15,7 +15,7 @@ constexpr double kEarthJ2 = 1.08262668e-3;
 /// Reference radius of the J2 term (WGS-84 equatorial radius), m.
 constexpr double kEarthJ2Radius_m = 6378137.0;
 /// Earth's angular velocity about ITRF Z used for velocity/acceleration transport
-/// (interfaces.md "Conventions": IERS nominal value), rad/s.
+/// (doc/formats.md §1.3: IERS nominal value), rad/s.
 constexpr double kEarthRate_rad_s = 7.2921158553e-5;
 /// Mean rate of the Sun in right ascension: 2 pi per tropical year (365.2421897 d), rad/s.
 /// The nodal rate a sun-synchronous orbit must have.
@@ -23,7 +23,7 @@ constexpr double kSunSynchronousNodeRate_rad_s = 1.990968719e-7;
 
 /// TT - TAI, s (IAU definition).
 constexpr double kTtMinusTai_s = 32.184;
-/// ERFA's preferred first part of a two-part Julian date (interfaces.md).
+/// ERFA's preferred first part of a two-part Julian date (doc/formats.md §1.2).
 constexpr double kJ2000Jd = 2451545.0;
 
 }  // namespace vizir

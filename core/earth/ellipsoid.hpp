@@ -21,7 +21,7 @@ class Ellipsoid {
   /// a: equatorial radius, f: flattening (0 <= f < 1; 0 is a sphere). Throws InputError otherwise.
   Ellipsoid(double a_m, double f);
   static Ellipsoid wgs84();      ///< a = 6378137 m, f = 1/298.257223563
-  static Ellipsoid krasovsky();  ///< a = 6378245 m, f = 1/298.3 (000 uses it; interfaces.md)
+  static Ellipsoid krasovsky();  ///< a = 6378245 m, f = 1/298.3 (000 uses it; doc/formats.md §1.6)
   static Ellipsoid fromKind(EllipsoidKind kind);
 
   double a_m() const { return a_m_; }

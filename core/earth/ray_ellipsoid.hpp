@@ -1,4 +1,4 @@
-// Exact intersection of a sight ray with the Earth ellipsoid, 000 eqs (10)-(11) (models.md §3):
+// Exact intersection of a sight ray with the Earth ellipsoid, 000 eqs 10-11 (doc/models.md §1.5):
 // scale ECEF by diag(1/a, 1/a, 1/b) so the ellipsoid becomes the unit sphere, then solve
 //   |o' + l d'|^2 = 1,  i.e.  A l^2 + B l + C = 0,  A = d'.d', B = 2 o'.d', C = o'.o' - 1,
 // where l is the ray parameter (range = l |d|). No real root: Miss (not looking at the Earth);

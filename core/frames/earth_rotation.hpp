@@ -1,6 +1,6 @@
 // ECI (GCRF) -> ECEF (ITRF, polar motion neglected) rotation, fast and exact to ~1e-13 rad.
 //
-// Definition (interfaces.md "Conventions", binding): R_ecef_from_eci(t) = ERFA
+// Definition (doc/formats.md §1.3, binding): R_ecef_from_eci(t) = ERFA
 // eraC2t06a(TT, UT1, xp = 0, yp = 0), IAU 2006/2000A, CIO based. eraC2t06a is
 //     rc2i = eraC2i06a(TT)                 (GCRS -> CIRS: precession-nutation, CIP X, Y and s)
 //     era  = eraEra00(UT1)                 (Earth rotation angle, IERS Conventions 2010 eq 5.15)

@@ -2,7 +2,7 @@
 //
 // Positions rotate with R = R_ecef_from_eci(t) (earth_rotation.hpp). Velocities and
 // accelerations take the Earth's angular velocity w = (0, 0, 7.2921158553e-5) rad/s about ITRF Z
-// (interfaces.md "Conventions"), the rotating-frame (Coriolis) kinematics, d/dt|inertial = d/dt|rotating + w x
+// (doc/formats.md §1.3), the rotating-frame (Coriolis) kinematics, d/dt|inertial = d/dt|rotating + w x
 // (Goldstein, Classical Mechanics, 3rd ed., §4.10):
 //   r_ecef = R r_eci
 //   v_ecef = R v_eci - w x r_ecef

@@ -1,4 +1,4 @@
-// The orbital frame O X_o Y_o Z_o of 002 §2.1.4 (models.md §2) and its TRIAD construction (001).
+// The orbital frame O X_o Y_o Z_o of 002 §2.1.4 (doc/models.md §1.3), its TRIAD construction (001).
 //
 // 002 §2.1.4: Y_o along the spacecraft's radius vector, X_o in the orbit plane toward the motion,
 // Z_o completing a right-handed frame. With h = r x v:

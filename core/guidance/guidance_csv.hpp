@@ -1,4 +1,4 @@
-// guidance.csv (interfaces.md): the contract's columns, then ours (README "Output columns").
+// guidance.csv (doc/formats.md §4.2): the contract's columns, then ours (README "Output columns").
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // The guidance of a whole mission: for every route, its law's attitude program as a C2 track
-// over the route's time span, and sampling of the published quantities (interfaces.md
+// over the route's time span, and sampling of the published quantities (doc/formats.md
 // guidance.csv) at any time. Immutable once computed; safe to sample from several threads.
 #pragma once
 
@@ -19,7 +19,7 @@
 
 namespace vizir {
 
-/// One output row: interfaces.md's guidance.csv columns, and diagnostics.
+/// One output row: doc/formats.md §4.2's guidance.csv columns, and diagnostics.
 struct GuidanceSample {
   double t_s = 0.0;
   int route = -1;

@@ -6,7 +6,7 @@
 //   a21 = sa cp + ca sb sp   a22 =  ca cb   a23 = sa sp - ca sb cp
 //   a31 = -cb sp             a32 =  sb      a33 = cb cp
 // The seed's program axes are x (columns), y (optical axis, pointing away from the scene) and z
-// (rows); ours (interfaces.md) are X = x, Y = z, Z = -y (boresight toward the scene), so
+// (rows); ours (doc/formats.md §1.3) are X = x, Y = z, Z = -y (boresight toward the scene), so
 // R_orbital_from_cam = A M with M mapping camera to seed coordinates, (X, Y, Z) -> (X, -Z, Y).
 // At zero angles the boresight is -Y_o (geocentric nadir) and +X along the flight.
 #pragma once

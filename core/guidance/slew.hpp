@@ -69,7 +69,7 @@ Slew planSlew(const GuidanceEnvironment& env, const SlewEnd& from, const SlewEnd
 double minimumSlewDuration_s(const GuidanceEnvironment& env, const SlewEnd& from,
                              const SlewEnd& to, const SlewLimits& limits);
 
-/// Camera state relative to ECEF <-> relative to ECI at time t (interfaces.md conventions).
+/// Camera state relative to ECEF <-> relative to ECI at time t (doc/formats.md §1.5 conventions).
 AttitudeSample camEciFromCamEcef(const GuidanceEnvironment& env, double t_s, const AttitudeSample& a);
 AttitudeSample camEcefFromCamEci(const GuidanceEnvironment& env, double t_s, const AttitudeSample& a);
 

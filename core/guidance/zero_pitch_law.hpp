@@ -1,7 +1,7 @@
 // Seed 002 §4.2: zero pitch, constant roll, yaw for zero transverse IMV at the centre.
 // The camera is the orbital frame (local_orbital_frame.hpp) turned by roll beta, pitch 0, then
 // by the yaw psi(t) that solves Vz(0, 0) = 0 EXACTLY with the law's own rate, not eq 3.22,
-// which assumes a sight line that does not turn (models.md §5.1 trap). The rate of the
+// which assumes a sight line that does not turn (doc/models.md §5.2 trap). The rate of the
 // boresight n(t) across itself is n x dn/dt (a central difference over 0.01 s); the rate about
 // n does not move the centre's image (centre_yaw.hpp). At beta = 0 with the geodetic vertical
 // this is Orekit's YawCompensation of NadirPointing: 3.206 deg for a = 7178 km, i = 50 deg at

@@ -6,7 +6,7 @@
 // zone is an equal share of the array with its own transfer rate, matched to the IMV at its
 // centre (002 §4.2, fig 4.1). Smear during the accumulation time m T, in pixels, is the residual
 // IMV times m T / d, T = d / V_line the zone's line period: residual * m / V_line (002 §1.2,
-// models.md §1; the requirement is 0.3-0.5 px). core/imaging/image_quality.hpp applies it.
+// doc/models.md §3; the requirement is 0.3-0.5 px). core/imaging/image_quality.hpp applies it.
 #pragma once
 
 #include <string>

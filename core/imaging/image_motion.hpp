@@ -1,6 +1,6 @@
 // Exact image-motion velocity (IMV) of a ground point in the focal plane.
 //
-// Camera frame (interfaces.md): +Z boresight toward the scene, +X along the detector columns
+// Camera frame (doc/formats.md §1.3): +Z boresight toward the scene, +X along the detector columns
 // (the image should move along +X at V*), +Y = Z x X along the rows. A point P_cam (P_Z > 0) is
 // imaged at x = -f P_X / P_Z, z = -f P_Y / P_Z (inverted pinhole, seed 002 eq 3.4 with the
 // seed's y axis = -Z). Differentiating with dP/dt = -w x P - u, where w is the camera's angular

@@ -1,5 +1,5 @@
 // Atomic output: everything is written to a temporary file beside the target and renamed over it
-// only when complete, so a crash or an error never leaves a half-written file (interfaces.md).
+// only when complete, so a crash or an error never leaves a half-written file (doc/formats.md).
 // The temporary (TARGET.tmp.PID) is registered for removal on SIGINT/SIGTERM/SIGHUP
 // (core/io/temp_registry.hpp). Several outputs of one run: core/io/run_files.hpp.
 #pragma once

@@ -1,4 +1,4 @@
-// CSV output as interfaces.md fixes it: a header row, comma-separated, numbers printed so that
+// CSV output as doc/formats.md fixes it: a header row, comma-separated, numbers printed so that
 // they round-trip a double (the shortest such text; %.17g gives the same value back); a value
 // that does not exist is an empty field.
 #pragma once

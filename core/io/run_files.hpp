@@ -1,4 +1,4 @@
-// The files one command run reads and writes (issue 12, "no data lost"). Every input and output
+// The files one command run reads and writes (no data lost: doc/formats.md). Every input and output
 // is declared before any computation; an output is refused (InputError naming the option) when
 //  - its name is empty, it is a directory, or its folder is missing, not a folder or not writable
 //    (the temporary is created at declaration: what cannot be created is said before computing);

@@ -1,7 +1,7 @@
 // Modified Rodrigues parameters (MRP) of an attitude, 001 eqs 2-3 (Somova 2015).
 //
 // 001 writes the attitude as Lambda = q_ref_from_body (its kinematics Lambda' = Lambda o w / 2).
-// We keep the project's q_body_from_ref (interfaces.md), so Lambda = conj(q): the MRP of q is
+// We keep the project's q_body_from_ref (doc/formats.md §1.5), so Lambda = conj(q): the MRP of q is
 //   sigma = lambda / (1 + lambda_0) = -vec(q) / (1 + w(q))                       (001 eq 2)
 // and back  lambda = 2 sigma / (1 + s2), lambda_0 = (1 - s2) / (1 + s2), s2 = |sigma|^2.
 // The rate w is the body's angular velocity relative to `ref`, in body axes (the same w as in

@@ -1,4 +1,4 @@
-// The mission: plain data mirroring the scenario file of spec/interfaces.md, key for key.
+// The mission: plain data mirroring the scenario file of doc/formats.md §2, key for key.
 // Units are those of the file and are carried in every name (`altitude_km`, `roll_deg`);
 // physics code converts to SI radians/metres where it reads these fields. Keeping the file's
 // units here makes load -> save -> load exact (no deg->rad->deg rounding).
@@ -121,7 +121,7 @@ enum class RouteKind { Track, Orthodromic, Curve, Area, Stereo };
 /// the ellipsoid normal (geodetic nadir, as Orekit's NadirPointing).
 enum class VerticalKind { Geocentric, Geodetic };
 
-/// Guidance laws (interfaces.md): track routes take zero_pitch, alignment (default), optimal;
+/// Guidance laws (doc/formats.md §2.9): track routes take zero_pitch, alignment (default), optimal;
 /// path-following routes take route_following (default) or optimal.
 enum class LawKind { ZeroPitch, Alignment, Optimal, RouteFollowing };
 
@@ -154,7 +154,7 @@ enum class ViewKind { Orbit, Chase, Sensor, Free };
 
 constexpr double kDefaultChaseDistance_m = 2.5e6;  ///< a chase view's default distance_m
 
-/// The optional "view" section (an extension of interfaces.md): the 3D view's camera, saved
+/// The optional "view" section (doc/formats.md §2.10): the 3D view's camera, saved
 /// with the mission. Defaults are ui/render/view_settings.hpp's ViewSettings (a chase view's
 /// distance kDefaultChaseDistance_m). The free_* vectors are keys of a free view only.
 struct ViewSpec {

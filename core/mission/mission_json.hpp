@@ -1,4 +1,4 @@
-// Scenario file <-> Mission (spec/interfaces.md "Scenario file"). Every error names the file, the
+// Scenario file <-> Mission (doc/formats.md §2). Every error names the file, the
 // JSON path (RFC 6901 pointer) and what is wrong:
 //   mission.json: /routes/2/points_deg/0: latitude 91 is outside [-90, 90]
 #pragma once
@@ -22,7 +22,7 @@ class ScenarioError : public InputError {
 };
 
 /// Parses and validates scenario text. `file_label` prefixes every message. Omitted keys take
-/// the defaults of interfaces.md. Throws ScenarioError listing every problem found.
+/// the defaults of doc/formats.md §2. Throws ScenarioError listing every problem found.
 Mission parseMission(const std::string& text, const std::string& file_label);
 
 /// Reads and parses a file; an unreadable or empty file is a ScenarioError too.

@@ -1,4 +1,4 @@
-// Work limits (issue 12): what one scenario or command line may ask of a run, so that every
+// Work limits (doc/formats.md): what one scenario or command line may ask of a run, so that every
 // accepted input ends in bounded time and memory. `check` applies the scenario's (the JSON pointer
 // of the key, exit 2); each command applies those of its options before it computes. README
 // "Limits" lists them with what they cost at the limit.

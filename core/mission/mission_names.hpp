@@ -1,5 +1,5 @@
 // The scenario file's names of the Mission enums ("circular", "route_following", ...) and the
-// route-kind/law pairing rules of spec/interfaces.md ("Two families of route").
+// route-kind/law pairing rules of doc/formats.md §2.9 (two families of route).
 #pragma once
 
 #include <optional>

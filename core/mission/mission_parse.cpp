@@ -2,10 +2,10 @@
 // The value rules (ranges, pairings, cross-field checks) live in mission_validate.cpp.
 //
 // Required keys: `format`, `epoch_utc`, `orbit` and, in it, `kind` and the keys of that kind
-// that have no default in interfaces.md; in each route `kind`, `start_s` and the geometry of its
+// that have no default in doc/formats.md; in each route `kind`, `start_s` and the geometry of its
 // kind (track: start_roll_deg, start_pitch_deg; orthodromic/curve: points_deg; area:
 // polygon_deg; stereo: target_deg); in `wheels`, `axes`. Everything else takes the defaults of
-// core/mission/mission.hpp, which are those of interfaces.md. The optional `view` section (the
+// core/mission/mission.hpp, which are those of doc/formats.md §2. The optional `view` section (the
 // 3D view's camera, a Vizir extension) defaults to an orbit view; free_* keys are a free view's.
 #include <algorithm>
 #include <cerrno>

@@ -1,4 +1,4 @@
-// Value rules of a scenario (spec/interfaces.md "Scenario file"). The parser (mission_parse.cpp)
+// Value rules of a scenario (doc/formats.md §2). The parser (mission_parse.cpp)
 // has already checked syntax, types, unknown keys ("unknown key (did you mean ...?)", keys of
 // another kind: "not a key of a circular orbit"), required keys and enum names; these rules
 // apply to a Mission, read from a file or edited in memory. Every message carries the JSON path
@@ -40,7 +40,7 @@
 //          longitude in [-180, 360); no point equal to the previous one (longitudes compared
 //          modulo 360, any longitude at a pole); height_m in [-1000, 20000]. area: strip_overlap
 //          in [0, 1). stereo: target_deg a valid point, convergence_deg in (0, 90).
-//          Routes may be listed in any order (interfaces.md, extensions); where both spans are
+//          Routes may be listed in any order (doc/formats.md §2.9); where both spans are
 //          known (duration_s, or a track's default 60 s), two routes must not overlap in time:
 //          the message is at the later one's start_s and names both pointers.
 // view     (optional) distance_m > 0, and for an orbit view (eye at distance_m from the Earth's
@@ -65,7 +65,7 @@
 namespace vizir::mission_detail {
 namespace {
 
-constexpr double kEarthRadiusForAltitude_km = 6378.137;  // WGS-84 a, as interfaces.md says
+constexpr double kEarthRadiusForAltitude_km = 6378.137;  // WGS-84 a, as doc/formats.md §2.3 says
 constexpr double kMinAltitude_km = 150.0;
 constexpr double kMaxAltitude_km = 40000.0;
 

@@ -1,4 +1,4 @@
-// Mission -> canonical scenario text: keys in the order of interfaces.md, every field relevant
+// Mission -> canonical scenario text: keys in the order of doc/formats.md §2, every field relevant
 // to the orbit and route kinds written (fields of other kinds are not keys of the file), optional
 // fields and the optional "view" section only when set, names only when non-empty. nlohmann
 // prints each double with the shortest digits that read back to the same value, so parse ->

@@ -1,4 +1,4 @@
-// The ECI (GCRF) state at the epoch from the scenario's OrbitSpec (interfaces.md "orbit.kind").
+// The ECI (GCRF) state at the epoch from the scenario's OrbitSpec (doc/formats.md §2.3).
 //  - circular: radius a = Re + altitude, Re the equatorial radius of the mission's ellipsoid;
 //    inclination, RAAN (right ascension in GCRF), argument of latitude u; e = 0.
 //  - keplerian: a_km, e, i, RAAN, arg perigee, true anomaly (Vallado algorithm 9).

@@ -1,4 +1,4 @@
-// One computation of a mission for the command line and the window alike (issue 14): the plan
+// One computation of a mission for the command line and the window alike: the plan
 // once (GuidancePlan::computeEach: every route stands alone, in time order whatever the file's
 // order, each of its stretches checked against what the actuators can follow), then the closed
 // loop once through the whole plan (simulatePlan, as `vizir-cli simulate`), and for each route of

@@ -10,7 +10,7 @@
 
 namespace vizir {
 
-/// guidance.csv (interfaces.md): every stretch of the plan in time order, rows every step_s.
+/// guidance.csv (doc/formats.md §4.2): every stretch of the plan in time order, rows every step_s.
 void writeGuidanceCsv(std::ostream& out, const GuidancePlan& plan, double step_s);
 
 /// sim.csv: every simulated row of every stretch.

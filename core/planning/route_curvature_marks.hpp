@@ -1,4 +1,4 @@
-// Curvature of a `curve` route being drawn or edited (issue 6 item 3: "red where ... beyond the
+// Curvature of a `curve` route being drawn or edited (the map marks it "red where ... beyond the
 // curvature limit"): the geodesic curvature of the route's spline (core/route/spline_route.hpp,
 // the curve the guidance follows) sampled along each span between consecutive user points,
 // against 000 eq 12's limit (routeCurvatureLimit_1_m: the camera's focal length and image speed,

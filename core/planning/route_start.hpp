@@ -1,4 +1,4 @@
-// Where a route drawn on the map starts (issue 14): in the visibility window
+// Where a route drawn on the map starts: in the visibility window
 // (route_visibility.hpp: every point above its horizon and within spacecraft.max_off_nadir_deg)
 // nearest to the pass where it was drawn, i.e. to the time t_best when the route is seen most
 // nearly from above (the smallest worst off-nadir angle of its points), among the windows in

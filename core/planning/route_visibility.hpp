@@ -1,4 +1,4 @@
-// When the satellite can see a route being edited (issue 6 item 3): a route's points are seen
+// When the satellite can see a route being edited: a route's points are seen
 // at t when, from the spacecraft at t, each one is above its local horizon (the line of sight
 // leaves the ellipsoid's normal side) and within the field of regard (the sight's angle from
 // geocentric nadir, the off_nadir of guidance.csv, at most spacecraft.max_off_nadir_deg).

@@ -1,4 +1,4 @@
-// Monte Carlo over the closed loop (issue 5 item 7). Run k of a study with base seed S draws,
+// Monte Carlo over the closed loop (doc/formats.md §4.7). Run k of a study with base seed S draws,
 // from its own generator seeded with S + k (so any share of the runs, on any machine, in any
 // order, gives the same runs):
 //   - the controller's inertia error: a diagonal dJ_ii = J_ii inertia_error_fraction N(0, 1)

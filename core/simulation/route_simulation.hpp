@@ -1,4 +1,4 @@
-// The closed-loop simulation along the guidance (issue 5): ClosedLoop
+// The closed-loop simulation along the guidance (doc/models.md §7): ClosedLoop
 // (core/control/closed_loop.hpp) with the reference and environment of the plan
 // (plan_reference.hpp). simulatePlan() runs ONE loop from the first stretch's start to the last
 // one's end, through the slews between routes (the reference follows the stretch covering t),

@@ -1,4 +1,4 @@
-// sim.csv (interfaces.md): guidance.csv's columns (guidance_csv.hpp) with the SIMULATED attitude,
+// sim.csv (doc/formats.md): guidance.csv's columns (guidance_csv.hpp) with the SIMULATED attitude,
 // rate and acceleration, and as target the actual boresight's ground point; then (README
 // "Output columns"), torques and momenta in body axes:
 //   torque_{x,y,z}_N_m        torque the actuators apply to the body

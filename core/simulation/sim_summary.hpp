@@ -1,4 +1,4 @@
-// summary.json of `vizir-cli simulate --summary` (interfaces.md): one JSON object.
+// summary.json of `vizir-cli simulate --summary` (doc/formats.md §4.4): one JSON object.
 // Top level: the simulated figures of mission_figures.hpp (maxima over the imaging routes, slews
 // excluded; saturated_fraction weighted by duration over the whole span, slews included; the
 // key "figures_scope" says so), the analytic bounds and estimates of the imaging routes (the

@@ -1,4 +1,4 @@
-// The closed-loop simulation as a telemetry truth (issue 8: `vizir-cli simulate --telemetry`):
+// The closed-loop simulation as a telemetry truth (`vizir-cli simulate --telemetry`):
 // the simulated body attitude of each route (ClosedLoopSample q_body_from_eci, w, eps at every
 // output row) joined by the C2 quintic Hermite track (core/guidance/attitude_track.hpp), so the
 // synthesiser (core/telemetry/synthesizer.hpp) can sample it at any period; the orbit comes from

@@ -4,7 +4,7 @@
 // Direction. Version 1: ATTITUDE_DIR (mandatory) A2B says the data rotate frame A into frame B,
 // B2A the reverse. Version 2 has no ATTITUDE_DIR (refused): the data always rotate A into B.
 // Quaternions (ADM annex, as Orekit reads them): the file's Q = (QC; Q1, Q2, Q3) rotating frame
-// X into frame Y means v_Y = R(Q)^T v_X, i.e. in this project's terms (interfaces.md:
+// X into frame Y means v_Y = R(Q)^T v_X, i.e. in this project's terms (doc/formats.md §1.5:
 // v_to = R(q_to_from) v_from) q_Y_from_X = conj(Q). Version 1 orders them by QUATERNION_TYPE
 // (FIRST or LAST, mandatory for QUATERNION and QUATERNION/DERIVATIVE); version 2 puts the scalar
 // last (QUATERNION_TYPE = LAST tolerated, FIRST refused); XML names the components.

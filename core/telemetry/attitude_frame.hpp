@@ -1,5 +1,5 @@
 // Which frame a telemetry attitude is of, and turning it into the spacecraft body's
-// (interfaces.md "Telemetry files": an unsupported frame is a clear error, never a silent guess).
+// (doc/formats.md §5.3: an unsupported frame is a clear error, never a silent guess).
 //   CSV telemetry and AEM SC_BODY_n: the spacecraft body, as read.
 //   AEM INSTRUMENT_1: the camera (what `guidance`/`simulate --format aem` write), turned into
 //     the body through the scenario's mount (core/simulation/plan_reference.hpp):

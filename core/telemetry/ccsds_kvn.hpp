@@ -46,7 +46,7 @@ double kvnNumber(const std::string& path, int line, const std::string& word);
 /// The same for a named field (a data column): "FIELD = 'word': not a number".
 double kvnNumber(const std::string& path, int line, const std::string& field, const std::string& word);
 
-/// Frame classes of interfaces.md: the celestial frames of core/frames/celestial_frames.hpp
+/// Frame classes of doc/formats.md §5.4: the celestial frames of core/frames/celestial_frames.hpp
 /// (GCRF, ICRF, EME2000, J2000, MOD, TOD, TEME) are ECI (each converted to GCRF), ITRF* and GTOD
 /// are ECEF; the spacecraft frames of ADM annex A (SC_BODY_n, INSTRUMENT_n, SENSOR_n,
 /// STAR_TRACKER_n / STARTRACKER_n, GYRO_n, IMU_FRAME_n, ACC_n, AST_n, CSS_n, DSS_n, ESA_n, MTA_n,

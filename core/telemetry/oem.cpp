@@ -194,7 +194,7 @@ std::string oemText(const std::vector<OemState>& states, const JulianDate2& epoc
     out += "START_TIME = " + text(states.front().t_s) + "\n";
     out += "STOP_TIME = " + text(states.back().t_s) + "\n";
   }
-  out += "META_STOP\n\nCOMMENT positions km, velocities km/s, ECI = GCRF (interfaces.md)\n";
+  out += "META_STOP\n\nCOMMENT positions km, velocities km/s, ECI = GCRF (doc/formats.md)\n";
   for (const OemState& s : states) {
     out += text(s.t_s);
     for (int k = 0; k < 3; ++k) out += " " + g17(s.state.r_m[k] / 1000.0);

@@ -1,4 +1,4 @@
-// Orbit-aware position replay between telemetry samples (issue 8 item 3): on [t_k, t_k+1] the
+// Orbit-aware position replay between telemetry samples (doc/models.md §10): on [t_k, t_k+1] the
 // state is propagated forward from sample k and backward from sample k+1 under two-body + J2
 // (core/earth/gravity_j2.hpp, RK4, step <= 10 s), and the two arcs are blended with the quintic
 // smoothstep w(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 (C2 weight, w = 0, 1 at the ends):

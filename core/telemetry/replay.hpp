@@ -1,4 +1,4 @@
-// Telemetry replay (issue 8; 001 "animation"): telemetry in, a continuous motion out that a
+// Telemetry replay (001 "animation", doc/models.md): telemetry in, a continuous motion out that a
 // GUI or the CLI samples at any time t. Steps: clean (telemetry_clean.hpp) -> cut each block
 // into runs at gaps longer than max_gap_s -> smooth each run (telemetry_smoothing.hpp, with
 // smooth = true) -> interpolate: positions with velocities by the orbit-aware blend

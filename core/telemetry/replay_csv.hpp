@@ -1,4 +1,4 @@
-// replay.csv (interfaces.md "Telemetry files"): t_s, time_utc, r_eci_*_m, v_eci_*_m_s,
+// replay.csv (doc/formats.md §4.8): t_s, time_utc, r_eci_*_m, v_eci_*_m_s,
 // q_body_from_eci_*, w_body_eci_*_rad_s, gap. A block absent at t (in a gap, or not in the
 // telemetry) leaves its fields empty; gap = 1 when t lies in a gap of a block the telemetry has.
 // time_utc is empty when the telemetry has relative times and no epoch. Then ours: the orbital

@@ -1,4 +1,4 @@
-// Telemetry against the plan (issue 8, the GUI's "Telemetry" dock): at each time, how far the
+// Telemetry against the plan (the GUI's "Telemetry" dock): at each time, how far the
 // replayed motion is from the guidance plan, in the spacecraft's terms:
 //   attitude: the angle of q_err = q_body_from_eci(telemetry) * q_body_from_eci(plan)^-1, the
 //     rotation from the planned body axes to the telemetered ones (body axes through the camera

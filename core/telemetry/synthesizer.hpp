@@ -1,4 +1,4 @@
-// Telemetry synthesiser for tests and demos (issue 8 item 5): samples a known truth every
+// Telemetry synthesiser for tests and demos: samples a known truth every
 // period, adds GNSS-like position/velocity noise and star-tracker-like attitude noise (white,
 // Gaussian, per axis), leaves out the gaps, optionally flips quaternion signs at random. The
 // truth comes from a callback, so the guidance plan (vizir-cli synth-telemetry), a closed-loop

@@ -1,4 +1,4 @@
-// Telemetry as read from a file (interfaces.md "Telemetry files"): samples of the position block
+// Telemetry as read from a file (doc/formats.md §5): samples of the position block
 // (r, v in ECI = GCRF) and/or the attitude block (q_body_from_eci), at seconds from an epoch.
 // Plain data; the readers fill it, replay.hpp processes it.
 // The attitude is of the spacecraft body unless the sample names a file frame (an AEM's

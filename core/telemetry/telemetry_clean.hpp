@@ -1,5 +1,5 @@
 // First replay step: the position and the attitude samples of a telemetry as two time series,
-// checked and reported (issue 8 item 4, "nothing silently"): samples with NaN or infinite values
+// checked and reported ("nothing silently"): samples with NaN or infinite values
 // are dropped; out-of-order times are sorted; a repeated time keeps its first sample (a
 // conflicting repeat is reported as such); a non-unit quaternion is normalised (a zero one
 // dropped); quaternion signs are made continuous (q and -q are the same attitude).

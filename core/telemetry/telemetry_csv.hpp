@@ -1,4 +1,4 @@
-// The telemetry CSV of interfaces.md: a header row; `t_s` (seconds from the epoch) or
+// The telemetry CSV of doc/formats.md §5.1: a header row; `t_s` (seconds from the epoch) or
 // `time_utc` (ISO 8601); the position block r_eci_{x,y,z}_m [+ v_eci_{x,y,z}_m_s]; the attitude
 // block q_body_from_eci_{w,x,y,z}; optional panel_angle_deg. Either block may be absent from
 // the file, and a row may leave a block's fields empty (no sample of that block there). Unknown

@@ -1,4 +1,4 @@
-// Reading a telemetry file of any supported kind (interfaces.md "Telemetry files": CSV, CCSDS
+// Reading a telemetry file of any supported kind (doc/formats.md §5: CSV, CCSDS
 // OEM, CCSDS AEM, KVN or NDM/XML), told apart by the first non-blank line (or the XML root).
 // Shared by the CLI and the GUI.
 #pragma once

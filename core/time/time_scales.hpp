@@ -1,6 +1,6 @@
 // Time scales of a mission: UTC, TAI, TT and UT1 at t_s seconds after the scenario epoch.
 //
-// Conventions (interfaces.md "Conventions", binding):
+// Conventions (doc/formats.md §1.2, binding):
 //  - t_s is elapsed SI time (TAI seconds) since the epoch. A leap second inside the span is
 //    therefore a real second: TAI(t) = TAI(epoch) + t exactly, and UTC(t) is recovered with the
 //    TAI-UTC (ERFA eraDat) valid at that instant (eraTaiutc), so UTC steps through 23:59:60.

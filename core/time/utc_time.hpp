@@ -1,5 +1,5 @@
 // UTC instants as ISO 8601 text and as two-part Julian dates (ERFA's convention: jd1 + jd2 days,
-// jd1 = 2451545.0 so jd2 stays small and keeps sub-microsecond precision, interfaces.md).
+// jd1 = 2451545.0 so jd2 stays small and keeps sub-microsecond precision, doc/formats.md §1.2).
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// Law `optimal` for path-following routes (interfaces.md; 002 eq 5.1 on a given ground path):
+// Law `optimal` for path-following routes (doc/formats.md §2.9; 002 eq 5.1 on a given ground path):
 // the boresight follows the route's centre line exactly as RouteFollowingLaw does (000 §2, the
 // speed giving |V| = V* at the centre), and the camera is turned about the boresight by the yaw
 // delta(t) that minimises J of eq 5.1 at the reference array's edges, the rate being the route

@@ -7,7 +7,7 @@
 // The reference array is centred at (x, z) with half-length lambda, all relative to f.
 //
 // Edge labels: the derivation (§5.2, 2.17-2.18) has the left edge at z - lambda; (5.2) prints
-// z_L = z + lambda, a swap (OCR trap, models.md §5.2). The rates below follow the derivation
+// z_L = z + lambda, a swap (OCR trap, doc/models.md §12). The rates below follow the derivation
 // and the tests check them against the exact least-squares optimum.
 //
 // Rates are (w_T, w_K, w_P) in program axes (002 §3.1), relative to the frame in which the

@@ -85,7 +85,7 @@ const CommandRegistration kGuidance{Command{
     "route_following, optimal; curve,\n"
     "area, stereo: route_following) and the slews between consecutive routes, legs, strips\n"
     "and looks (rows with route = -1), and writes one row every S seconds (default 0.1) of\n"
-    "each stretch in time order, with the columns of interfaces.md (t_s, route, r/v ECEF, q_cam_from_ecef,\n"
+    "each stretch in time order, with the columns of doc/formats.md (t_s, route, r/v ECEF, q_cam_from_ecef,\n"
     "q_cam_from_eci, w_cam_eci, eps_cam_eci, target lat/lon/h) followed by ours (README).\n"
     "Routes may be listed in any order: the `route` column is the file's index, the rows follow\n"
     "the start times; routes overlapping in time are refused naming both.\n"

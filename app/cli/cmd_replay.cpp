@@ -69,7 +69,7 @@ const CommandRegistration kReplay{Command{
     "replay", "telemetry in (CSV, CCSDS OEM/AEM), smoothed and interpolated motion out (CSV)",
     "usage: vizir-cli replay TELEMETRY [--attitude AEMFILE] [--scenario S] [--smooth auto|none]\n"
     "                        [--step S] [--max-gap-s G] [--out replay.csv]\n\n"
-    "TELEMETRY is a telemetry CSV (interfaces.md), a CCSDS OEM or a CCSDS AEM (KVN or XML), told apart\n"
+    "TELEMETRY is a telemetry CSV (doc/formats.md), a CCSDS OEM or a CCSDS AEM (KVN or XML), told apart\n"
     "by the first line; --attitude adds a second file (typically an AEM beside an OEM).\n"
     "--scenario supplies the epoch (t_s counts from it; needed to put relative CSV times on\n"
     "the calendar) and the camera mount: an AEM's SC_BODY_n attitude is the spacecraft body's,\n"
@@ -82,7 +82,7 @@ const CommandRegistration kReplay{Command{
     "MRPs. --step: output step (default: the telemetry period). --max-gap-s: longer gaps are\n"
     "left empty with gap = 1 (default 3 periods). Gaps, outliers, duplicates, out-of-order\n"
     "times, sign flips and dropped samples are reported on stderr with their times.\n"
-    "replay.csv: the columns of interfaces.md (t_s ... gap), then ours: q_orbital_from_eci_w,x,y,z\n"
+    "replay.csv: the columns of doc/formats.md (t_s ... gap), then ours: q_orbital_from_eci_w,x,y,z\n"
     "(the orbital frame of seed 002 §2.1.4 by TRIAD from r, v: X_o forward, Y_o radial, Z_o the\n"
     "negative orbit normal; empty without a position), sun_eci_x,y,z and moon_eci_x,y,z (unit\n"
     "directions; the Sun geocentric, the Moon from the spacecraft), sun_orbital_x,y,z and\n"

@@ -59,7 +59,7 @@ const CommandRegistration kSynth{Command{
     "adds white Gaussian noise per axis (GNSS position and velocity, star-tracker attitude),\n"
     "leaves out the gaps (seconds from the epoch) and, with --sign-flips, negates random\n"
     "quaternions. Between routes the attitude fields are empty (no guidance there). The CSV\n"
-    "is the telemetry format of interfaces.md, ready for `vizir-cli replay`.\n",
+    "is the telemetry format of doc/formats.md, ready for `vizir-cli replay`.\n",
     runSynth}};
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Progress on stderr, only when stderr is a terminal (interfaces.md "Long runs show progress").
+// Progress on stderr, only when stderr is a terminal (doc/formats.md §3.1).
 #pragma once
 
 #include "core/util/progress.hpp"

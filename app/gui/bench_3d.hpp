@@ -1,5 +1,5 @@
 // `vizir MISSION --bench-3d SECONDS [--size WxH] [--at-time T]`: the interactive 3D view's frame
-// rate while playing (issue 7: at least 30 frames/s at 1280x720 on software OpenGL). The real
+// rate while playing (the goal: at least 30 frames/s at 1280x720 on software OpenGL). The real
 // SceneView follows a TimeSource playing at x10 from T (default: the first route's start);
 // frames shown per second of wall time are printed beside a baseline measured in the same
 // process: the same frames rendered back to back by SceneRenderer::render (what `vizir-cli

@@ -14,7 +14,7 @@ std::vector<LatLonDeg> routePoints(const RouteSpec& r);
 void setRoutePoints(RouteSpec& r, const std::vector<LatLonDeg>& points);
 /// Whether clicks add points to routes of this kind (stereo holds one: a click moves it).
 bool takesPoints(RouteKind k);
-/// Fewest points a route of this kind needs (interfaces.md): orthodromic 2, curve and area 3.
+/// Fewest points a route of this kind needs (doc/formats.md §2.9): orthodromic 2, curve and area 3.
 int minimumPoints(RouteKind k);
 
 }  // namespace vizir::ui

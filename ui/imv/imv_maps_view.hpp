@@ -1,4 +1,4 @@
-// The "IMV maps" dock (issue 6 item 8): `vizir-cli imv-map`'s pitch/roll maps of seed 002
+// The "IMV maps" dock: `vizir-cli imv-map`'s pitch/roll maps of seed 002
 // figs 5.1-5.10 at the current time, with the guidance's current attitude marked. Controls: the
 // law (alignment, optimal), the quantity (longitudinal or transverse residual at the reference
 // array's edges, or the yaw), the grid's half-size and step. The map is computed by an

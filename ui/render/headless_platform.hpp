@@ -1,5 +1,5 @@
 // The project's osmesa Qt platform (ui/platform/osmesa): selected for headless work so Qt 3D gets
-// an OpenGL context with no X server and no GPU (rendering.md). The plugin is looked up at
+// an OpenGL context with no X server and no GPU (doc/rendering.md §2). The plugin is looked up at
 // <exe dir>/../plugins/platforms, where the build puts it.
 #pragma once
 

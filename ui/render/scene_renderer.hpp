@@ -1,6 +1,6 @@
 // Offscreen Qt 3D rendering of a SceneState into a QImage: one aspect engine with the OpenGL
 // renderer, a QOffscreenSurface, a colour + depth QRenderTarget of the frame's size (offscreen
-// surfaces are 1x1, rendering.md) and a QRenderCapture. The same object serves the CLI (osmesa
+// surfaces are 1x1: doc/rendering.md) and a QRenderCapture. The same object serves the CLI (osmesa
 // platform) and the interactive widget (any platform with OpenGL), so both show one picture.
 // Create it on the GUI thread after QGuiApplication; set QT3D_RENDERER=opengl before (done by
 // prepareRenderEnvironment()).

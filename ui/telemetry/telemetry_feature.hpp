@@ -1,4 +1,4 @@
-// Telemetry in the main window (issue 8, 13): File > Open Telemetry… (every format the core's
+// Telemetry in the main window: File > Open Telemetry… (every format the core's
 // readTelemetryFile reads, the CLI's entry point: the dialog's filter comes from its
 // telemetryFileFormats(); errors through the window's UserPrompts and, word for word as the CLI
 // prints them, in the Messages dock), the TelemetrySession that replays it off the GUI thread

@@ -1,4 +1,4 @@
-// The interactive 3D view (issue 7): the Qt 3D scene of ui/render rendered offscreen by the
+// The interactive 3D view: the Qt 3D scene of ui/render rendered offscreen by the
 // same SceneRenderer as `vizir-cli render` (so the window and the batch frames show one
 // picture), following the window's time. A frame is sampled on a worker thread (SceneSource),
 // rendered on the GUI thread, then painted; while one frame is in flight newer times coalesce,

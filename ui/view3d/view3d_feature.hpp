@@ -1,6 +1,6 @@
-// The 3D view in the main window (issue 7): the "3D view" dock holding a SceneView that follows
+// The 3D view in the main window: the "3D view" dock holding a SceneView that follows
 // the window's time and computation, and shows a loaded telemetry beside the simulation
-// (issue 8). The camera is part of the mission (its "view" section): an opened or changed
+// The camera is part of the mission (its "view" section): an opened or changed
 // mission sets the view's camera, and the user's camera changes go into the document as undo
 // steps, one a gesture (a drag, a burst of wheel steps, a change of kind). MainWindow creates
 // one after its telemetry feature (the one hook).

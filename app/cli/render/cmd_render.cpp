@@ -39,7 +39,7 @@ std::string framePath(const fs::path& dir, int k) {
   return (dir / name).string();
 }
 
-// Overlay, PNG (fast zlib level: encoding costs more than rendering, rendering.md), temp file,
+// Overlay, PNG (fast zlib level: encoding costs more than rendering: doc/rendering.md), temp file,
 // rename: a frame appears complete or not at all.
 void finishFrame(QImage img, render::SceneState scene, std::string path) {
   render::paintOverlay(img, scene);

@@ -1,4 +1,4 @@
-// Adds a route at the end of the list: routes may be in any order (interfaces.md, extensions),
+// Adds a route at the end of the list: routes may be in any order (doc/formats.md §2.9),
 // the index is the file's and stays; the computation and the timeline follow start times.
 // Undo removes it.
 #pragma once

@@ -1,4 +1,4 @@
-# The `osmesa` Qt platform plugin (rendering.md): built against the same Qt as the application
+# The `osmesa` Qt platform plugin (doc/rendering.md): built against the same Qt as the application
 # (it uses Qt's private platform API) into <build>/plugins/platforms.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(qosmesa MODULE osmesa_plugin.cpp osmesa_integration.cpp osmesa_integration.hpp

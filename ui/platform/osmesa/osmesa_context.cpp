@@ -41,7 +41,7 @@ OsmesaContext::OsmesaContext(const QSurfaceFormat& requested, OsmesaContext* sha
   context_ = createContext(requested, share ? share->context_ : nullptr);
   shared_ = share && context_;
   if (!context_) return;
-  // The real format: query it on a scratch buffer (rendering.md), then release the context.
+  // The real format: query it on a scratch buffer (doc/rendering.md §3), then release the context.
   std::vector<unsigned char> scratch(4 * 4 * 4);
   OSMesaMakeCurrent(context_, scratch.data(), GL_UNSIGNED_BYTE, 4, 4);
   using GetIntegerv = void (*)(GLenum, GLint*);

@@ -1,6 +1,6 @@
 // A QPlatformOpenGLContext on an OSMesa context (software Mesa, no X server, no GPU). Every GL
 // entry point is resolved through OSMesaGetProcAddress: QtGui also loads libOpenGL.so.0, which
-// exports the same gl* names, so a direct call could reach the wrong library (rendering.md).
+// exports the same gl* names, so a direct call could reach the wrong library (doc/rendering.md §3).
 #pragma once
 
 #include <GL/osmesa.h>

@@ -38,7 +38,7 @@ class OsmesaOffscreenSurface : public QPlatformOffscreenSurface, public SurfaceB
  public:
   using QPlatformOffscreenSurface::QPlatformOffscreenSurface;
   bool isValid() const override { return true; }
-  QSize pixelSize() const override { return {1, 1}; }  ///< render into an FBO (rendering.md)
+  QSize pixelSize() const override { return {1, 1}; }  ///< render into an FBO (doc/rendering.md §3)
 };
 
 }  // namespace vizir::osmesa

@@ -1,4 +1,4 @@
-# Issue 14: each route stands alone. The demo with two unreachable routes added (sight 80 deg off
+# Each route stands alone. The demo with two unreachable routes added (sight 80 deg off
 # nadir, at 820 s and 1200 s): without --keep-going guidance and simulate exit 2, write nothing
 # and list BOTH routes with the file and pointer; with it they warn about both and write exactly
 # the demo's own files (the plan and the one loop of the reachable routes).

@@ -1,4 +1,4 @@
-# Law optimal on the area and stereo scenarios of tests/data/valid/ (issue 12 §5: check accepted
+# Law optimal on the area and stereo scenarios of tests/data/valid/ (a regression: check accepted
 # it, guidance threw "not implemented"): guidance exits 0, and against the same route with law
 # route_following the rows are at the same times on the same stretches (strips, looks, slews),
 # every route row has the same target (the yaw turns about the boresight), the yaw differs on

@@ -1,5 +1,5 @@
 # Independent read-back of the CLI's outputs (readback/readback.py, Python's standard library
-# only): interfaces.md's column names and keys, KVN structure, and values recomputed by another
+# only): doc/formats.md's column names and keys, KVN structure, and values recomputed by another
 # route (boresight ground points, rates from quaternions, the fit's polynomials evaluated, the
 # CCSDS files against the CSV). python3 comes with scripts/setup.sh.
 foreach(mode guidance represent imv-map summary oem aem replay)

@@ -1,5 +1,5 @@
 # `replay OEMExample5.txt` (49 states every 1800 s, epochs to the microsecond): replay.csv has one
-# row per state and their t_s read back as written (issue 13: a 50th row at 86399.99999874 s and
+# row per state and their t_s read back as written (a regression: a 50th row at 86399.99999874 s and
 # 1e-8..1e-6 s errors before epochs were carried exactly).
 #   included: defines the test; cmake -DCLI= -DIN= -DOUT= -P replay_rows.cmake: runs it.
 if(NOT CMAKE_SCRIPT_MODE_FILE)

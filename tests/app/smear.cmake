@@ -1,4 +1,4 @@
-# One definition of smear through the command line (issue 12 §4): guidance and simulate of the
+# One definition of smear through the command line: guidance and simulate of the
 # demo's zero-pitch route (its centre does not move at V*). sim.csv's line_rate_hz equals
 # guidance.csv's at the same times (the camera runs at the commanded rate); every sim.csv row has
 # a smear (it was 0) within 002 §1.2's 0.5 px; summary.json's max_smear_px is the largest of them

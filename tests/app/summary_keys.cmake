@@ -1,4 +1,4 @@
-# cmake -P helper: summary.json has every key interfaces.md requires, each a number.
+# cmake -P helper: summary.json has every key doc/formats.md §4.4 requires, each a number.
 #   cmake -DFILE=summary.json -P summary_keys.cmake
 # Included (not run with -P) by tests/app/CMakeLists.txt, it defines nothing.
 if(NOT CMAKE_SCRIPT_MODE_FILE)

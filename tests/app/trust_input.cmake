@@ -1,4 +1,4 @@
-# Issue 12, "hostile input" and "no data lost": outputs that would overwrite an input or another
+# Hostile input, no data lost: outputs that would overwrite an input or another
 # output, unwritable names, directories given as inputs (outputs_refused.cmake); every output of a
 # run appears together or not at all; an interrupted run leaves no temporary (sigterm_cleanup.sh);
 # work limits and nesting depth refused by check with the JSON pointer. vizir_cli_expect() comes

@@ -1,4 +1,4 @@
-// Guidance core: one 80 s route of the demo mission at 100 Hz with all outputs (issue 3 goal:
+// Guidance core: one 80 s route of the demo mission at 100 Hz with all outputs (goal:
 // <= 20 ms a route on one core). Law evaluation (GuidancePlan::compute) and sampling with every
 // output column (GuidancePlan::sample + CSV text) are measured separately and together.
 #include <benchmark/benchmark.h>

@@ -2,11 +2,11 @@
 // between the figures hold (the machine is shared: compare CPU times):
 //   BM_ReplayOneDayAt1Hz: the core alone, one day of 1 Hz telemetry (86,400 samples, 5 m /
 //     10 arcsec noise) in memory: build the replay (cleaning, sliding least-squares smoothing,
-//     orbit-aware blend, MRP spline) and sample it at every second. Issue 8's budget: 0.5 s.
+//     orbit-aware blend, MRP spline) and sample it at every second. The budget: 0.5 s.
 //   BM_ReplayCli/DAYS: `vizir-cli replay TM.csv --scenario demo.json --out r.csv` through the
 //     command's own code path (core/telemetry/replay_run.hpp) on a generated telemetry CSV of 1
 //     or 10 days at 1 Hz (with time_utc; the scenario's epoch puts the Sun and Moon columns in).
-//     Issue 13's goals: 1 day <= 0.5 s, 10 days <= 5 s, time linear in the data.
+//     The goals: 1 day <= 0.5 s, 10 days <= 5 s, time linear in the data.
 //   BM_ReplayStage/STAGE: the CLI's stages on the one-day file, each alone: 0 reading the CSV,
 //     1 building the replay, 2 sampling it at every output time, 3 writing the rows (text only).
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-# The test suite's own fonts (issue 12 item 1): every test that draws text (ui.*, render.*, the
+# The test suite's own fonts: every test that draws text (ui.*, render.*, the
 # CLI's picture commands) sees only the files of fonts-dejavu-core, the font package
 # scripts/setup.sh installs, through FONTCONFIG_FILE pointing at a configuration without the
 # machine's folders or settings. Other installed fonts then change nothing (ctest

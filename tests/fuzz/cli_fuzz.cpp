@@ -1,4 +1,4 @@
-// Mutation fuzz of the commands that read a scenario (issue 12): mutants of valid scenarios go
+// Mutation fuzz of the commands that read a scenario: mutants of valid scenarios go
 // through `vizir-cli check`, `guidance` and `simulate` as a user would run them: vizir-cli's own
 // runCli (app/cli/command.hpp: the dispatch, the subcommands and the exit-status mapping of
 // main) in a forked child per run, so a crash is a signal and shared state cannot leak between

@@ -63,8 +63,8 @@ if(TARGET vizir)
   set_tests_properties(ui.screenshot ui.screenshot_bad_mission ui.export_equals_cli PROPERTIES LABELS ui
                        ENVIRONMENT "${VIZIR_UI_TEST_ENV}" TIMEOUT 120)
 
-  # Issue 6 item 10: the main window's screenshot on a real X server (Xvfb, xcb) and on the
-  # osmesa platform. Issue 7: the 3D view's frame under Xvfb, on osmesa and from `vizir-cli
+  # The main window's screenshot on a real X server (Xvfb, xcb) and on the
+  # osmesa platform. The 3D view's frame under Xvfb, on osmesa and from `vizir-cli
   # render` agree (window_vs_headless_test.cmake). Skipped (77) only without xvfb-run.
   set(VIZIR_XVFB_RUN "xvfb-run|-a|-s|-screen 0 1920x1200x24")
   add_test(NAME ui.screenshot_osmesa

@@ -1,4 +1,4 @@
-# Issue 14: `vizir M.json --export DIR` writes the window's own computation, byte for byte what
+# `vizir M.json --export DIR` writes the window's own computation, byte for byte what
 # `vizir-cli guidance --out` and `vizir-cli simulate --step 0.5 --summary` write (the window's
 # simulation step; guidance at the CLI's default 0.1 s). Run on MISSION as it is and with its
 # routes in reverse file order (the index stays the file's, the rows follow the start times).

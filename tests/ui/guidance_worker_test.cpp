@@ -246,7 +246,7 @@ class GuidanceWorkerTest : public QObject {
     QVERIFY(results.wait(60000));
     const auto expected = validateMission(m, "mission");
     QVERIFY(!expected.empty());
-    // Issue 14: an unfinished route (one point) is marked with the validator's message; the
+    // An unfinished route (one point) is marked with the validator's message; the
     // others, the ground track and the span stay.
     const ComputeResultPtr r = c.result();
     QCOMPARE(std::vector<std::string>(r->errors.begin(), r->errors.begin() + expected.size()), expected);

@@ -1,4 +1,4 @@
-// The 3D view's camera is part of the mission (issue 7 item 2): opening a mission sets the
+// The 3D view's camera is part of the mission (doc/formats.md §2.10): opening a mission sets the
 // SceneView's camera from its "view" section, a camera change through the SceneView API or a
 // mouse drag lands in the document as one undo step per gesture, save and reload give the same
 // view, undo restores the previous camera down to "no view section" (written without it).

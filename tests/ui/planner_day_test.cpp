@@ -1,4 +1,4 @@
-// Issue 14, a planner's day driven as a user would: on the demo orbit with no route yet, three
+// A planner's day driven as a user would: on the demo orbit with no route yet, three
 // orthodromic routes are drawn beside the ground track out of time order (clicks on the map,
 // Enter); each lands in the visibility window of the pass where it was drawn and is computed
 // (core/planning/route_start.hpp); a fourth, drawn where no pass sees it, is marked (its error

@@ -1,4 +1,4 @@
-// Issue 14, the window as a Qt user expects it while planning: the map holds still while a route
+// The window as a Qt user expects it while planning: the map holds still while a route
 // is drawn (each click recomputes, the map's transform does not change), the status bar says
 // what a click and the keys do, tools' tips say what they do, new routes are named (and renamed
 // in the table), single-letter tool shortcuts act on the map only (not while typing elsewhere),

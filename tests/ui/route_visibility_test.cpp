@@ -115,7 +115,7 @@ class RouteVisibilityTest : public QObject {
     QVERIFY(!windows.empty());
     qInfo("new route at 300 s snapped to %.0f s (window %.2f..%.2f s)", added.start_s, windows[0].t0_s,
           windows[0].t1_s);
-    // Issue 14: the start is in the window of the pass where it was drawn in which the whole
+    // A drawn route's start is in the window of the pass where it was drawn in which the whole
     // route (both points) is seen (core/planning/route_start.hpp), not at the timeline's time.
     const auto both = visibilityWindows(env, pts, 0.0, limit, w.computation()->result()->span_t0_s,
                                         w.computation()->result()->span_t1_s);

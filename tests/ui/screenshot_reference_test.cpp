@@ -4,7 +4,7 @@
 // the painter's picture at whatever size the layout gave it, the summary naming the mission,
 // and a change of time changing the map. No whole-window pixel reference: dock widths follow
 // text metrics and the order in which results arrive, so such a picture failed on other machines
-// and between runs (issue 12). The map painter alone on a QImage (the path of the CLI's
+// and between runs. The map painter alone on a QImage (the path of the CLI's
 // picture) is compared with map_demo.png at a fixed size, under the suite's fonts
 // (tests/fonts); a route out of reach is painted red. Regenerate map_demo.png with
 // VIZIR_UPDATE_REFERENCE=1 after an intended change, and look.

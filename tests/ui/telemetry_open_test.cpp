@@ -1,4 +1,4 @@
-// File > Open Telemetry (issue 13, "The window"): the dialog's filter lists every format the
+// File > Open Telemetry: the dialog's filter lists every format the
 // core's readTelemetryFile reads (the CLI's entry point); a telemetry CSV, a CCSDS OEM and a
 // CCSDS AEM (KVN) of the demo's route 0 all load through it; a long file (a day at 1 Hz) shows a
 // progress bar with a cancel button while it loads, with progress rising to 1; cancelling keeps

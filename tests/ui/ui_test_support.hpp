@@ -16,7 +16,7 @@ namespace vizir::ui::test {
 /// files inside `dir`, so no test reads or writes the user's real settings.
 void isolateSettings(const QTemporaryDir& dir);
 
-/// A mission with one route of each family, the values of spec/interfaces.md's example.
+/// A mission with one route of each family, the values of doc/formats.md §2's example.
 Mission sampleMission();
 /// Writes missionToJson(m) to `path`.
 void writeMission(const Mission& m, const QString& path);

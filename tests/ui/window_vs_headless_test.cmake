@@ -1,4 +1,4 @@
-# ctest driver (issue 7 Verify): the same time and camera rendered by the 3D view in the window
+# ctest driver (doc/rendering.md §7): the same time and camera rendered by the 3D view in the window
 # under Xvfb (xcb, Mesa's GLX) and headless through the project's osmesa platform, then by the
 # batch export `vizir-cli render` at the 3D view's image size: the three pictures agree within
 # a small tolerance (mean |difference| over RGB and the share of pixels beyond 48 per channel).

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Independent read-back of vizir-cli's outputs (issue 12 item 6): Python's standard library
+"""Independent read-back of vizir-cli's outputs: Python's standard library
 only, none of the project's readers. Each check reads the file as a user's tool would, checks
-the names of spec/interfaces.md and recomputes values by a route of its own:
+the names of doc/formats.md and recomputes values by a route of its own:
 
   guidance CSV SCENARIO   columns; unit quaternions; v = d r/dt and w_cam_eci from the
                           quaternions by central differences; the target is where the
@@ -10,7 +10,7 @@ the names of spec/interfaces.md and recomputes values by a route of its own:
                           guidance's q_cam_from_eci (its error stays under the reported one)
   imv-map ALIGN OPTIMAL   columns, the grid, the alignment law's zero longitudinal residual,
                           the optimal law no worse than alignment at every valid point
-  summary SIM JSON        interfaces.md's keys, and maxima equal to the CSV's own columns
+  summary SIM JSON        doc/formats.md §4.4's keys, and maxima equal to the CSV's own columns
   oem OEM CSV / aem AEM CSV  KVN structure (ODM/ADM keywords, blocks, epochs in order inside
                           START/STOP_TIME), and the states/attitudes equal the CSV's rows
   replay CSV              columns, time_utc against t_s, unit quaternions, v = d r/dt

@@ -1,4 +1,4 @@
-# A value nested 100,000 arrays deep (issue 12: it crashed check with a segfault) is refused with
+# A value nested 100,000 arrays deep (it once crashed check with a segfault) is refused with
 # exit status 2, naming the file and the line and column where the nesting passes the limit.
 #   cmake -DCLI=vizir-cli -DWORK=dir -P deep_nesting.cmake
 file(MAKE_DIRECTORY ${WORK})

@@ -1,4 +1,4 @@
-# No data lost (issue 12): every output that would overwrite an input of the run or another output
+# No data lost: every output that would overwrite an input of the run or another output
 # of the run, an empty name, a directory, a missing or unwritable folder is refused with exit
 # status 2 and a message naming the option, and nothing is written: the scenario is unchanged
 # byte for byte and no temporary (*.tmp.*) is left behind. Runs on a COPY of the scenario.

@@ -1,4 +1,4 @@
-# cmake -P helper: two replay.csv files (interfaces.md) give the same q_body_from_eci_w,x,y,z
+# cmake -P helper: two replay.csv files (doc/formats.md §4.8) give the same q_body_from_eci_w,x,y,z
 # to TOL_NANO * 1e-9 on every row whose time_utc both have (at least MIN_ROWS such rows; t_s
 # may differ by the CCSDS epochs' JD2 resolution, ~0.1 us).
 #   cmake -DA=a.csv -DB=b.csv -DTOL_NANO=1000 -DMIN_ROWS=50 -P replay_quaternions_match.cmake

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# An interrupted run leaves no temporary and no partial output (issue 12): a Monte Carlo study
+# An interrupted run leaves no temporary and no partial output: a Monte Carlo study
 # long enough to be interrupted is sent SIGTERM once its temporaries exist; it must end by the
 # signal, its temporaries must be gone and neither output may exist. No timing is asserted: the
 # script waits for the temporaries to appear (polling), then for the process to end.

@@ -29,7 +29,7 @@ TEST(CelestialFrames, Eme2000IsGcrfTurnedByTheIers2010FrameBias) {
   const Eigen::Matrix3d R = R_frame_from_gcrf(CelestialFrame::Eme2000, tt2026(), tt2026());
   EXPECT_LT(angleOf(R * B.transpose()), 0.01 * kMas);
   EXPECT_NEAR(angleOf(R), 23.15 * kMas, 0.05 * kMas);
-  // At 7000 km across the bias axis: 0.79 m (issue 12: "~0.8 m").
+  // At 7000 km across the bias axis: 0.79 m (the figure of doc/formats.md §5.4).
   const Eigen::Vector3d axis = Eigen::AngleAxisd(R).axis();
   const Eigen::Vector3d r = 7e6 * axis.unitOrthogonal();
   EXPECT_NEAR((R * r - r).norm(), 0.786, 0.005);

@@ -74,7 +74,7 @@ TEST(EarthRotation, TioLocatorIsIncluded) {
 TEST(EarthRotation, RotationRateConsistentWithNominalOmega) {
   // ERA advances at 2 pi * 1.00273781191135448 / 86400 = 7.292115146706979e-5 rad/s (UT1).
   // The CIO is non-rotating, so R turns about Z at the ERA rate (measured 7.2921151476e-5).
-  // interfaces.md's nominal 7.2921158553e-5 rad/s (the IERS value, relative to the precessing
+  // doc/formats.md §1.3's nominal 7.2921158553e-5 rad/s (the IERS value, relative to the precessing
   // equinox) is 9.7e-8 higher: consistent to 1e-7 relative, as the brief asks, no better.
   EarthRotation er(epoch2026());
   er.prepare(0, 86400);

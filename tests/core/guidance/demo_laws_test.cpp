@@ -127,7 +127,7 @@ TEST(DemoLaws, RouteFollowingBoresightTraceStaysOnTheGeodesic) {
     }
     worst = std::max(worst, dist(0.5 * (lo + hi)));
   }
-  EXPECT_LT(worst, 1.0);  // metres (issue 3); measured ~1e-6
+  EXPECT_LT(worst, 1.0);  // metres; measured ~1e-6
   std::printf("boresight trace to geodesic: %.3g m\n", worst);
 }
 

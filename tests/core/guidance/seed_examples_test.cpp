@@ -32,7 +32,7 @@ Mission circularMission(double altitude_km, double inclination_deg) {
 // 002 §4.2 worked example: circular orbit H = 350 km, i = 90 deg, u = 90 deg (over the pole, so
 // a non-rotating Earth there: W_y = W_z = 0), W0 = 7.701 km/s, r = 6721 km, R3 = 6371 km, zero
 // pitch, roll beta = 45 deg, psi = 0, central array lambda/f = 0.01215. The seed prints
-// D_left = 502.64 km, D_right = 516.55 km (its D1 values correspond to r = 6720 km; models.md
+// D_left = 502.64 km, D_right = 516.55 km (its D1 values correspond to r = 6720 km; doc/models.md
 // §4) and Vx_left/f = 0.0145, Vx_right/f = 0.0141 1/s. We use r = 6721 km on the sphere
 // R3 = 6371 km and the exact ray intersection and IMV: D_left = 502.55 km, D_right = 516.42 km
 // by the seed's own formula with r = 6721 km; ours differ from the seed's printed values by less
@@ -108,7 +108,7 @@ TEST(OrekitYawCompensation, ZeroPitchAtRollZeroGivesTheReferenceYaw) {
   EXPECT_NEAR(yawAt(geocentric.q_cam_from_ecef(0.0), 0.0), 3.227, 0.002);
 
   // Eq 3.22 (a sight line that does not turn inertially, W_zp = 0) is far off, about 2.85 deg:
-  // the trap of models.md §5.1.
+  // the trap of doc/models.md §5.2.
   const double yaw322 = yawAt(trackStartAttitude(env, s, 0.0, 0.0, std::nullopt), 0.0);
   EXPECT_NEAR(yaw322, 2.85, 0.05);
   EXPECT_GT(3.206 - yaw322, 0.3);

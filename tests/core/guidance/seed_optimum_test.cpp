@@ -1,5 +1,5 @@
 // Seed 002 §5: the analytic optimal program against the exact optimum of eq 5.1, and the OCR
-// traps of models.md §5.2 settled numerically. Setting: the seed's example (§5.3), elliptic
+// traps of doc/models.md §12 settled numerically. Setting: the seed's example (§5.3), elliptic
 // orbit 350 x 700 km, i = 60 deg, at the ascending node with true anomaly 90 deg.
 #include <gtest/gtest.h>
 

@@ -220,7 +220,7 @@ const RuleCase kCases[] = {
      "/simulation/step_s", {"longer than the control period", "0.1"}},
     {"step_zero", [](auto& j) { j["simulation"] = {{"step_s", 0.0}}; }, "/simulation/step_s",
      {"> 0"}},
-    // work limits (core/mission/mission_limits.hpp, issue 12)
+    // work limits (core/mission/mission_limits.hpp, doc/formats.md §2.11)
     {"step_below_limit", [](auto& j) { j["simulation"] = {{"step_s", 1e-9}}; }, "/simulation/step_s",
      {"below the limit of 0.0001 s", "1e-09"}},
     {"period_below_limit",
@@ -338,7 +338,7 @@ const RuleCase kCases[] = {
      [](auto& j) { j["routes"].push_back({{"kind", "stereo"}, {"start_s", 2000.0}}); },
      "/routes/3/target_deg", {"missing"}},
     // sequence
-    // Routes in any order (interfaces.md, extensions): an overlap is refused at the later one,
+    // Routes in any order (doc/formats.md §2.9): an overlap is refused at the later one,
     // whatever the file's order, naming both pointers.
     {"routes_overlap", [](auto& j) { route(j, 1)["start_s"] = 600; }, "/routes/1/start_s",
      {"/routes/1 (\"ortho\")", "/routes/0 (\"t1\")", "ends at 615", "overlap"}},

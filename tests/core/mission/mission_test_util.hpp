@@ -10,7 +10,7 @@
 
 namespace vizir::test {
 
-/// A valid scenario (interfaces.md's example with names and a controller): route 0 a track
+/// A valid scenario (doc/formats.md §2's example with names and a controller): route 0 a track
 /// 535..615 s named "t1", route 1 orthodromic "ortho" from 700 s, route 2 a curve from 900 s.
 inline nlohmann::ordered_json baseScenario() {
   return nlohmann::ordered_json::parse(R"({

@@ -1,4 +1,4 @@
-// core/planning (issue 14): one computation for the command line and the window; routes in any
+// core/planning: one computation for the command line and the window; routes in any
 // order; each route stands alone; eq 12 warns, the actuators refuse; a drawn route's start.
 #include <gtest/gtest.h>
 

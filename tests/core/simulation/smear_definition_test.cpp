@@ -1,4 +1,4 @@
-// One definition of smear (issue 12 §4, core/imaging/image_quality.hpp): the camera's line rate
+// One definition of smear (core/imaging/image_quality.hpp): the camera's line rate
 // is the guidance's (each zone's charge moves at the longitudinal IMV the GUIDANCE gives at the
 // zone's centre), the image moves as the ACTUAL attitude makes it, and the smear is the residual
 // over the TDI accumulation time m T, T = d / V_line (002 §1.2, eq 1.1). guidance.csv and

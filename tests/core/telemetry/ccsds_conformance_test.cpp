@@ -1,4 +1,4 @@
-// CCSDS conformance on Orekit's corpus (../shared/data/ccsds/orekit-corpus, issue 13): ADM v1 and
+// CCSDS conformance on Orekit's corpus (../shared/data/ccsds/orekit-corpus): ADM v1 and
 // v2 layouts, Euler and spin attitudes against the same file's quaternions, XML = KVN, exact
 // epochs, covariance blocks kept and refused when broken, the right reason for each refusal.
 #include <gtest/gtest.h>
@@ -173,7 +173,7 @@ TEST(CcsdsXml, XmlAndKvnFormsOfOneMessageReadIdentically) {
 
 TEST(CcsdsEpochs, SampleTimesReadBackAsWritten) {
   VIZIR_REQUIRE_SHARED_CCSDS();
-  // OEMExample5: 49 states every 1800 s from 22:31:43.121856 (issue 13: 300.0000000349 before).
+  // OEMExample5: 49 states every 1800 s from 22:31:43.121856 (it was 300.0000000349).
   const Telemetry tm = readOem(test::sharedCcsds("OEMExample5.txt"));
   ASSERT_EQ(tm.samples.size(), 49u);
   for (size_t k = 0; k < tm.samples.size(); ++k) EXPECT_EQ(tm.samples[k].t_s, 1800.0 * k) << k;

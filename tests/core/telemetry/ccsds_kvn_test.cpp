@@ -1,6 +1,6 @@
 // core/telemetry/ccsds_kvn's public behaviour, small: "KEY = value" lines with their file line
 // numbers (blank lines skipped, keys upper-cased, COMMENT never a key), strict numbers with
-// "FILE:LINE:" errors, and the frame classes of interfaces.md.
+// "FILE:LINE:" errors, and the frame classes of doc/formats.md §5.4.
 #include <gtest/gtest.h>
 
 #include "core/telemetry/ccsds_kvn.hpp"

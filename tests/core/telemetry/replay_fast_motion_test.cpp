@@ -1,4 +1,4 @@
-// Smoothing through the demo plan's slews and routes (issue 8 item 2; the repro of
+// Smoothing through the demo plan's slews and routes (the repro of
 // `vizir-cli synth-telemetry demo.json --noise-attitude-arcsec 60 --gaps 600:610` then
 // `replay`): the smoothed attitude is nowhere worse than the raw samples by more than the noise,
 // clearly better on every stretch, no real sample is rejected; an injected outlier is rejected

@@ -1,4 +1,4 @@
-// Quaternion sign flips are counted as the file has them (issue 13: "84247 flips" reported for
+// Quaternion sign flips are counted as the file has them (a regression: "84247 flips" reported for
 // a day whose file has 2 adjacent pairs with q.q' < 0): pairs of neighbouring samples as
 // written, while the kept series is made continuous.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// core/telemetry/telemetry_clean (issue 8 item 4, "nothing silently"): every repair is reported
+// core/telemetry/telemetry_clean ("nothing silently"): every repair is reported
 // with its line: non-finite samples dropped, out-of-order times sorted, repeated times keep the
 // first sample (a conflicting repeat says how far), quaternions normalised, a zero one dropped,
 // signs made continuous; what survives is otherwise untouched.

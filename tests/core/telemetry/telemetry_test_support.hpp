@@ -37,7 +37,7 @@ inline std::string readAll(const std::string& path) {
 }
 
 /// A file of ../shared/data/ccsds (real CCSDS files from Orekit's repository, read where they
-/// are: issue 13), e.g. "ISS.resampled.truncated.txt" or "orekit-corpus/AEMExample14.txt".
+/// are, never copied), e.g. "ISS.resampled.truncated.txt" or "orekit-corpus/AEMExample14.txt".
 inline std::string sharedCcsds(const std::string& name) {
   return std::string(VIZIR_SHARED_DIR) + "/data/ccsds/" + name;
 }

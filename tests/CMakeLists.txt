@@ -30,6 +30,7 @@ endif()
 
 add_subdirectory(app)
 add_subdirectory(bench)
+add_subdirectory(docs)
 add_subdirectory(fuzz)
 if(VIZIR_GUI)
   add_subdirectory(ui)

@@ -1,4 +1,4 @@
-// Telemetry replay at ground-station scale (issues 8 and 13), all in one run so that the ratios
+// Telemetry replay at ground-station scale (README), all in one run so that the ratios
 // between the figures hold (the machine is shared: compare CPU times):
 //   BM_ReplayOneDayAt1Hz: the core alone, one day of 1 Hz telemetry (86,400 samples, 5 m /
 //     10 arcsec noise) in memory: build the replay (cleaning, sliding least-squares smoothing,

@@ -4,8 +4,8 @@
 Scans the source tree's code, CMake, script and data files (not doc/, not build trees) and
 fails when one
   - names an "issue N" (say what is meant instead: the issue tracker is not the repository);
-  - cites a Markdown document that is not in doc/ (bare interfaces.md, models.md, rendering.md,
-    architecture.md, ...), except README.md and the shared CCSDS data's SOURCE.md;
+  - cites a Markdown document that is not in doc/ (the shared spec and design notes by their
+    bare names, ...), except README.md and the shared CCSDS data's SOURCE.md;
   - cites doc/NAME.md that does not exist, or a section "doc/NAME.md §N.M" that NAME.md has no
     heading for ("## N." or "### N.M ...").
 It also checks that every relative link in README.md and doc/*.md to a .md file resolves, with
@@ -126,28 +126,30 @@ def check(root):
 
 def self_test():
     """Every kind of fault, planted once, must be reported; the clean part must not be."""
+    # The planted faults are assembled from pieces, so that this file does not match them itself.
+    md, issue = ".md", "ssue "
     with tempfile.TemporaryDirectory() as root:
         os.makedirs(os.path.join(root, "doc"))
         os.makedirs(os.path.join(root, "core"))
-        with open(os.path.join(root, "doc", "models.md"), "w", encoding="utf-8") as f:
+        with open(os.path.join(root, "doc", "models" + md), "w", encoding="utf-8") as f:
             f.write("# Models\n## 1. Frames\n### 1.2 Angles\n```\n## 9. not a heading\n```\n")
         with open(os.path.join(root, "README.md"), "w", encoding="utf-8") as f:
             f.write("[ok](doc/models.md#12-angles) [bad](doc/models.md#3-nothing) [gone](doc/x.md)\n")
         with open(os.path.join(root, "core", "a.hpp"), "w", encoding="utf-8") as f:
             f.write("// fine: doc/models.md §1.2, doc/models.md §1, README.md, SOURCE.md\n"
-                    "// bad 1: as issue 12 says\n"
-                    "// bad 2: see Issue #3\n"
-                    "// bad 3: the columns of interfaces.md\n"
-                    "// bad 4: spec/models.md §2\n"
+                    "// bad 1: as i" + issue + "12 says\n"
+                    "// bad 2: see I" + issue + "#3\n"
+                    "// bad 3: the columns of interfaces" + md + "\n"
+                    "// bad 4: spec/models" + md + " §2\n"
                     "// bad 5: doc/formats.md\n"
                     "// bad 6: doc/models.md §9\n")
         with open(os.path.join(root, "core", "CMakeLists.txt"), "w", encoding="utf-8") as f:
-            f.write("# bad 7: rendering.md\n")
+            f.write("# bad 7: rendering" + md + "\n")
         os.makedirs(os.path.join(root, "build"))
         with open(os.path.join(root, "build", "CMakeCache.txt"), "w") as f:
             f.write("")
         with open(os.path.join(root, "build", "skipped.hpp"), "w") as f:
-            f.write("// issue 99 in a build tree is not the source\n")
+            f.write("// i" + issue + "99 in a build tree is not the source\n")
         problems = check(root)
     expected = ["core/a.hpp:2:", "core/a.hpp:3:", "core/a.hpp:4:", "core/a.hpp:5:", "core/a.hpp:6:",
                 "core/a.hpp:7:", "core/CMakeLists.txt:1:", "README.md:1: link to doc/models.md#3-nothing",

@@ -30,6 +30,7 @@ endif()
 
 add_subdirectory(app)
 add_subdirectory(bench)
+add_subdirectory(docs)
 add_subdirectory(fuzz)
 add_subdirectory(cluster)
 if(VIZIR_GUI)

@@ -78,7 +78,7 @@ MissionScene gatherMissionScene(const Mission& mission, const MissionPlan& compu
   scene.orbit_period_s = orbitPeriod_s(env.at(scene.t0_s).eci);
   scene.ground_track = groundTrack(env, scene.t0_s, scene.t1_s);
 
-  // q_ecef_from_body = q_cam_from_ecef* q_cam_from_body (interfaces.md: v_cam = q v q*).
+  // q_ecef_from_body = q_cam_from_ecef* q_cam_from_body (doc/formats.md §1.5: v_cam = q v q*).
   const Eigen::Quaterniond cam_from_body = camFromBody(mission);
   for (const RouteGuidance& r : stretches)
     for (double t : outputTimes(r.t0_s, r.t1_s, options.attitude_step_s)) {

@@ -1,18 +1,18 @@
 #include "core/io/csv_writer.hpp"
 
 #include <cmath>
-#include <charconv>
+
+#include "core/io/shortest_double.hpp"
 
 namespace vizir {
 
 CsvRow& CsvRow::add(double x) {
   sep();
   if (std::isfinite(x)) {
-    // Shortest text that reads back to the same double (Ryu, via to_chars): exactly the value
-    // %.17g would give back, 5x faster to write.
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    text_.append(buf, r.ptr);
+    // Shortest text that reads back to the same double: exactly the value %.17g would give
+    // back; std::to_chars's text (shortest_double.hpp), faster.
+    char buf[kShortestDoubleRoom];
+    text_.append(buf, static_cast<size_t>(writeShortest(buf, x) - buf));
   }
   return *this;
 }

@@ -10,6 +10,7 @@
 #include "core/telemetry/replay_csv.hpp"
 #include "core/telemetry/telemetry_file.hpp"
 #include "core/util/errors.hpp"
+#include "core/util/ordered_blocks.hpp"
 
 namespace vizir {
 
@@ -39,13 +40,24 @@ ReplayRunReport runReplay(const ReplayRunOptions& o) {
   writeCsvHeader(out, replayCsvColumns());
   std::optional<MissionClock> clock;
   if (replay.epochUtc()) clock.emplace(*replay.epochUtc());
-  CsvRow row;  // one buffer for every row
-  for (double t : outputTimes(replay.t0_s(), replay.t1_s(), step)) {
-    row.clear();
-    appendReplayCsvRow(row, replay.at(t), clock ? &*clock : nullptr);
-    writeCsvRow(out, row);
-    ++report.rows;
-  }
+  // Rows in blocks, sampled and formatted on every core, written in order.
+  const std::vector<double> times = outputTimes(replay.t0_s(), replay.t1_s(), step);
+  constexpr size_t kBlockRows = 2048;
+  const MissionClock* const utc = clock ? &*clock : nullptr;
+  orderedBlocks(
+      (times.size() + kBlockRows - 1) / kBlockRows, o.threads,
+      [&](size_t block, std::string& text) {
+        CsvRow row;  // one buffer for the block's rows
+        const size_t end = std::min(times.size(), (block + 1) * kBlockRows);
+        for (size_t i = block * kBlockRows; i < end; ++i) {
+          row.clear();
+          appendReplayCsvRow(row, replay.at(times[i]), utc);
+          text += row.text();
+          text += '\n';
+        }
+      },
+      [&](const std::string& text) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
+  report.rows = times.size();
   if (file) file->commit();
   report.position = replay.positionSummary();
   report.attitude = replay.attitudeSummary();

@@ -2,7 +2,9 @@
 // measured): read the telemetry file and the optional attitude file (telemetry_file.hpp, any
 // format it reads), turn the attitudes into the body's (attitude_frame.hpp), build the replay
 // (replay.hpp; the file's samples are released once cleaned) and write replay.csv atomically
-// (replay_csv.hpp) at every step over the replay's span. Throws InputError as the CLI reports it.
+// (replay_csv.hpp) at every step over the replay's span, the rows made in blocks on every core
+// (ordered_blocks.hpp) and written in order: the same bytes as one thread writes. Throws
+// InputError as the CLI reports it.
 #pragma once
 
 #include <iosfwd>
@@ -29,6 +31,7 @@ struct ReplayRunOptions {
   std::string mount_hint = "give --scenario S (the mission the file belongs to)";
   ReplayOptions replay = denseOutput();  ///< with the Sun and Moon tabulated (sky_table)
   std::optional<double> step_s;  ///< default: the shortest block period, at most 1 s
+  int threads = 0;  ///< the rows are sampled and formatted on this many threads (0: every core)
   std::string out_path = "replay.csv";  ///< written atomically when `out` is not given
   std::ostream* out = nullptr;  ///< the caller's stream (the CLI's RunFiles temporary; it commits)
 };

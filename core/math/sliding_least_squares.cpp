@@ -137,21 +137,17 @@ double overlapWeight(size_t i, const SlidingSegment& earlier, const SlidingSegme
   return std::clamp(double(i - later.begin + 1) / width, 0.0, 1.0);
 }
 
-Eigen::VectorXd noiseSigmaFromDifferences(const Eigen::MatrixXd& y) {
-  const Eigen::Index n = y.rows(), m = y.cols();
-  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(m);
-  if (n < 9) return sigma;
+double noiseSigmaFromDifferences(const std::vector<double>& x) {
+  const size_t n = x.size();
+  if (n < 9) return 0.0;
   static const double c[9] = {1, -8, 28, -56, 70, -56, 28, -8, 1};  // sum of squares 12870
-  for (Eigen::Index j = 0; j < m; ++j) {
-    std::vector<double> d(static_cast<size_t>(n - 8));
-    for (Eigen::Index i = 0; i + 8 < n; ++i) {
-      double x = 0.0;
-      for (int k = 0; k < 9; ++k) x += c[k] * y(i + k, j);
-      d[static_cast<size_t>(i)] = std::abs(x);
-    }
-    sigma(j) = 1.4826 * median(std::move(d)) / std::sqrt(12870.0);
+  std::vector<double> d(n - 8);
+  for (size_t i = 0; i + 8 < n; ++i) {
+    double sum = 0.0;
+    for (int k = 0; k < 9; ++k) sum += c[k] * x[i + static_cast<size_t>(k)];
+    d[i] = std::abs(sum);
   }
-  return sigma;
+  return 1.4826 * median(std::move(d)) / std::sqrt(12870.0);
 }
 
 }  // namespace vizir

@@ -61,10 +61,11 @@ SlidingFit slidingLeastSquares(const std::vector<double>& t_s,
 /// a linear ramp (k + 1) / (overlap + 1).
 double overlapWeight(size_t i, const SlidingSegment& earlier, const SlidingSegment& later);
 
-/// Robust noise sigma of each column from 8th differences: 1.4826 MAD / sqrt(12870) (for white
+/// Robust noise sigma of one channel from 8th differences: 1.4826 MAD / sqrt(12870) (for white
 /// noise var(D^8 x) = C(16, 8) sigma^2 = 12870 sigma^2; a smooth signal's 8th difference is
-/// negligible when sampled densely, e.g. 2e-3 m for a LEO position every 60 s). Columns of y are
-/// the samples' values (n x m); returns m sigmas, 0 if n < 9.
-Eigen::VectorXd noiseSigmaFromDifferences(const Eigen::MatrixXd& y);
+/// negligible when sampled densely, e.g. 2e-3 m for a LEO position every 60 s). x: the
+/// channel's samples in time order (one channel at a time: a day's samples are not copied as a
+/// matrix); 0 if fewer than 9.
+double noiseSigmaFromDifferences(const std::vector<double>& x);
 
 }  // namespace vizir

@@ -1,9 +1,13 @@
 #include "core/telemetry/replay.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <limits>
+#include <thread>
 
 #include "core/earth/constants.hpp"
 #include "core/earth/moon.hpp"
@@ -74,12 +78,14 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
   PositionSeries pos = cleanPositions(tm, rp.events_);
   AttitudeSeries att = cleanAttitudes(tm, rp.events_);
   if (release) std::vector<TelemetrySample>().swap(*release);
-  // Progress: a sample smoothed and interpolated is one unit of work, either block.
+  // Progress: a sample smoothed and interpolated is one unit of work, either block. With two
+  // threads the attitudes' count comes from theirs (att_done) and is reported from this one.
   const double total = double(pos.t_s.size() + att.t_s.size()) + 1.0;
-  auto step = [&](const char* stage, size_t done_before) {
-    return [&o, stage, done_before, total](size_t done) {
-      o.progress(0.05 + 0.95 * double(done_before + done) / total, stage);
-    };
+  std::atomic<size_t> att_done{0};
+  std::atomic<bool> stop{false};  // the positions failed: the attitudes' thread gives up
+  const bool parallel = o.threads != 1 && !pos.t_s.empty() && !att.t_s.empty();
+  auto report = [&o, total, &att_done](const char* stage, size_t pos_done) {
+    o.progress(0.05 + 0.95 * double(pos_done + att_done.load()) / total, stage);
   };
   rp.has_pos_ = !pos.t_s.empty();
   rp.has_att_ = !att.t_s.empty();
@@ -87,75 +93,134 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
   GravityJ2 gravity{kEarthMu_m3_s2, kEarthJ2, kEarthJ2Radius_m, Eigen::Vector3d::UnitZ()};
   if (o.pole_eci) gravity.pole = *o.pole_eci;
   else if (tm.epoch_utc) gravity.pole = earthPoleEci(MissionClock(*tm.epoch_utc).tt(0.0));
-  rp.t0_ = std::numeric_limits<double>::infinity();
-  rp.t1_ = -rp.t0_;
 
-  if (rp.has_pos_) {
+  // Each block's runs, events and span. Every run is smoothed first, then the series is
+  // released and the runs' interpolants are made (each run's smoothed samples released once
+  // used): the memory of a long file is the series or the interpolants, not both.
+  auto slice = [](const std::vector<double>& t, size_t b, size_t e) {
+    return std::vector<double>(t.begin() + static_cast<std::ptrdiff_t>(b), t.begin() + static_cast<std::ptrdiff_t>(e));
+  };
+  auto positions = [&](std::vector<ReplayEvent>& events) {
     ReplayBlockSummary& s = rp.pos_summary_;
     s.samples = pos.t_s.size();
     s.period_s = medianStep(pos.t_s);
     s.max_gap_s = o.max_gap_s.value_or(3.0 * s.period_s);
-    const size_t before = rp.events_.size();
-    for (auto [b, e] : runs(pos.t_s, s.max_gap_s, "position", rp.events_)) {
-      const std::vector<double> t(pos.t_s.begin() + static_cast<std::ptrdiff_t>(b),
-                                  pos.t_s.begin() + static_cast<std::ptrdiff_t>(e));
-      SmoothedPositions sm;
-      if (o.smooth) sm = smoothPositions(pos, b, e, o.smoothing, rp.events_, step("positions", 0));
-      else sm.x.assign(pos.x.begin() + static_cast<std::ptrdiff_t>(b), pos.x.begin() + static_cast<std::ptrdiff_t>(e));
-      s.smoothed |= sm.smoothed;
+    const size_t before = events.size();
+    const std::function<void(size_t)> progress = [&](size_t done) { report("positions", done); };
+    std::vector<std::vector<double>> t;
+    std::vector<SmoothedPositions> sm;
+    for (auto [b, e] : runs(pos.t_s, s.max_gap_s, "position", events)) {
+      t.push_back(slice(pos.t_s, b, e));
+      if (o.smooth) sm.push_back(smoothPositions(pos, b, e, o.smoothing, events, progress));
+      else sm.emplace_back().x.assign(pos.x.begin() + static_cast<std::ptrdiff_t>(b), pos.x.begin() + static_cast<std::ptrdiff_t>(e));
+      s.smoothed |= sm.back().smoothed;
+      report("positions", e);
+    }
+    for (size_t i = before; i < events.size(); ++i)
+      s.outliers += events[i].message.find("outlier") != std::string::npos ? 1 : 0;
+    const std::pair<double, double> span(pos.t_s.front(), pos.t_s.back());
+    const bool velocity = pos.velocity;
+    pos = PositionSeries();  // no longer needed
+    for (size_t k = 0; k < t.size(); ++k) {
       PositionRun run;
-      run.t0 = t.front();
-      run.t1 = t.back();
+      run.t0 = t[k].front();
+      run.t1 = t[k].back();
       // The Sun and Moon are given where a position is: a table over a run sampled at least as
       // densely as its nodes (never more nodes than samples, whatever the span).
-      if (o.sky_table && rp.clock_ && run.t1 - run.t0 <= SkyTable::kMinNodeStep_s * double(e - b - 1))
+      if (o.sky_table && rp.clock_ && run.t1 - run.t0 <= SkyTable::kMinNodeStep_s * double(t[k].size() - 1))
         run.sky = SkyTable(*rp.clock_, run.t0, run.t1);
-      if (pos.velocity) {
-        run.blend = OrbitBlend(t, sm.x, gravity);
+      const std::vector<StateEci>& x = sm[k].x;
+      if (velocity) {
+        run.blend = OrbitBlend(t[k], x, gravity);
       } else {
         std::vector<Eigen::Vector3d> r;
-        for (const StateEci& x : sm.x) r.push_back(x.r_m);
+        for (const StateEci& xi : x) r.push_back(xi.r_m);
         // Clamped ends: the smoothing's derivative, else one-sided differences.
-        const Eigen::Vector3d d0 = sm.smoothed ? sm.x.front().v_m_s : endSlope(t, r, true);
-        const Eigen::Vector3d dn = sm.smoothed ? sm.x.back().v_m_s : endSlope(t, r, false);
-        run.spline = CubicSpline3(t, r, d0, dn);
+        const Eigen::Vector3d d0 = sm[k].smoothed ? x.front().v_m_s : endSlope(t[k], r, true);
+        const Eigen::Vector3d dn = sm[k].smoothed ? x.back().v_m_s : endSlope(t[k], r, false);
+        run.spline = CubicSpline3(t[k], r, d0, dn);
       }
       rp.pos_runs_.push_back(std::move(run));
-      o.progress(0.05 + 0.95 * double(e) / total, "positions");
+      sm[k] = SmoothedPositions();
+      std::vector<double>().swap(t[k]);
     }
-    for (size_t i = before; i < rp.events_.size(); ++i)
-      s.outliers += rp.events_[i].message.find("outlier") != std::string::npos ? 1 : 0;
     s.runs = rp.pos_runs_.size();
-    rp.t0_ = std::min(rp.t0_, pos.t_s.front());
-    rp.t1_ = std::max(rp.t1_, pos.t_s.back());
-  }
-  const size_t pos_done = pos.t_s.size();
-  pos = PositionSeries();  // no longer needed: its memory for the attitudes
-  if (rp.has_att_) {
+    return span;
+  };
+  // The attitudes' progress: `done` samples so far; throws Cancelled as o.progress would.
+  auto attitudes = [&](std::vector<ReplayEvent>& events, const std::function<void(size_t)>& progress) {
     ReplayBlockSummary& s = rp.att_summary_;
     s.samples = att.t_s.size();
     s.period_s = medianStep(att.t_s);
     s.max_gap_s = o.max_gap_s.value_or(3.0 * s.period_s);
-    const size_t before = rp.events_.size();
-    for (auto [b, e] : runs(att.t_s, s.max_gap_s, "attitude", rp.events_)) {
-      const std::vector<double> t(att.t_s.begin() + static_cast<std::ptrdiff_t>(b),
-                                  att.t_s.begin() + static_cast<std::ptrdiff_t>(e));
-      const SmoothedAttitudes sm = o.smooth ? smoothAttitudes(att, b, e, o.smoothing, rp.events_,
-                                                              step("attitudes", pos_done))
-                                            : rawAttitudes(att, b, e);
-      s.smoothed |= sm.smoothed;
-      AttitudeRun run;
-      run.t0 = t.front();
-      run.t1 = t.back();
-      run.spline = AttitudeSpline(t, sm.x, sm.smoothed);
-      rp.att_runs_.push_back(std::move(run));
-      o.progress(0.05 + 0.95 * double(pos_done + e) / total, "attitudes");
+    const size_t before = events.size();
+    std::vector<std::vector<double>> t;
+    std::vector<SmoothedAttitudes> sm;
+    for (auto [b, e] : runs(att.t_s, s.max_gap_s, "attitude", events)) {
+      t.push_back(slice(att.t_s, b, e));
+      sm.push_back(o.smooth ? smoothAttitudes(att, b, e, o.smoothing, events, progress) : rawAttitudes(att, b, e));
+      s.smoothed |= sm.back().smoothed;
+      progress(e);
     }
-    for (size_t i = before; i < rp.events_.size(); ++i)
-      s.outliers += rp.events_[i].message.find("outlier") != std::string::npos ? 1 : 0;
+    for (size_t i = before; i < events.size(); ++i)
+      s.outliers += events[i].message.find("outlier") != std::string::npos ? 1 : 0;
+    const std::pair<double, double> span(att.t_s.front(), att.t_s.back());
+    att = AttitudeSeries();  // no longer needed
+    for (size_t k = 0; k < t.size(); ++k) {
+      AttitudeRun run;
+      run.t0 = t[k].front();
+      run.t1 = t[k].back();
+      run.spline = AttitudeSpline(t[k], sm[k].x, sm[k].smoothed);
+      rp.att_runs_.push_back(std::move(run));
+      sm[k] = SmoothedAttitudes();
+      std::vector<double>().swap(t[k]);
+    }
     s.runs = rp.att_runs_.size();
-    rp.t0_ = std::min(rp.t0_, att.t_s.front());
-    rp.t1_ = std::max(rp.t1_, att.t_s.back());
+    return span;
+  };
+
+  // Both blocks at once on two threads (they share nothing until their events are merged, in
+  // the order one thread makes them: the same replay), else one after the other.
+  std::vector<ReplayEvent> att_events;
+  std::pair<double, double> att_span;
+  std::exception_ptr att_error;
+  std::thread att_thread;
+  if (parallel)
+    att_thread = std::thread([&] {
+      try {
+        att_span = attitudes(att_events, [&](size_t done) {
+          if (stop.load() || (o.progress.cancel && o.progress.cancel->load())) throw Cancelled();
+          att_done.store(done);
+        });
+      } catch (...) {
+        att_error = std::current_exception();
+      }
+    });
+  rp.t0_ = std::numeric_limits<double>::infinity();
+  rp.t1_ = -rp.t0_;
+  auto widen = [&rp](const std::pair<double, double>& span) {
+    rp.t0_ = std::min(rp.t0_, span.first);
+    rp.t1_ = std::max(rp.t1_, span.second);
+  };
+  if (rp.has_pos_) {
+    try {
+      widen(positions(rp.events_));
+    } catch (...) {
+      stop.store(true);
+      if (att_thread.joinable()) att_thread.join();
+      throw;
+    }
+  }
+  const size_t pos_done = rp.pos_summary_.samples;
+  if (parallel) {
+    att_thread.join();
+    if (att_error) std::rethrow_exception(att_error);
+    rp.events_.insert(rp.events_.end(), std::make_move_iterator(att_events.begin()),
+                      std::make_move_iterator(att_events.end()));
+    widen(att_span);
+    report("attitudes", pos_done);
+  } else if (rp.has_att_) {
+    widen(attitudes(rp.events_, [&](size_t done) { report("attitudes", pos_done + done); }));
   }
   std::stable_sort(rp.events_.begin(), rp.events_.end(),
                    [](const ReplayEvent& a, const ReplayEvent& b) {

@@ -40,6 +40,9 @@ struct ReplayOptions {
   /// resolves 1.6e-7 s: 1e-14 rad RMS for the Sun, 1.2e-13 rad for the Moon, at most 6e-14 and
   /// 9e-13 over a day at 1 Hz); the table is smooth. Default: the series at each t.
   bool sky_table = false;
+  /// 1: the positions, then the attitudes, on the calling thread; otherwise the attitudes on a
+  /// second thread meanwhile (the same replay; progress still reported from the calling thread).
+  int threads = 0;
   /// Reported as the build goes (stages "cleaning", "positions", "attitudes"); its cancel flag
   /// makes build() throw Cancelled.
   Progress progress;

@@ -10,19 +10,22 @@
 namespace vizir {
 namespace {
 
-std::vector<double> slice(const std::vector<double>& t, size_t b, size_t e) {
-  return std::vector<double>(t.begin() + static_cast<std::ptrdiff_t>(b),
-                             t.begin() + static_cast<std::ptrdiff_t>(e));
+/// The times of samples [b, e): the series' own when that is all of it (no copy of a long run).
+const std::vector<double>& runTimes(const std::vector<double>& t, size_t b, size_t e, std::vector<double>& copy) {
+  if (b == 0 && e == t.size()) return t;
+  copy.assign(t.begin() + static_cast<std::ptrdiff_t>(b), t.begin() + static_cast<std::ptrdiff_t>(e));
+  return copy;
 }
 
+/// distance(i): sample i's distance from its smoothed value (computed for the outliers only).
+template <class Distance>
 void reportOutliers(const SlidingFit& fit, const std::vector<double>& t, const std::vector<int>& line,
-                    size_t b, const std::vector<double>& distance, const char* what,
-                    std::vector<ReplayEvent>& events) {
+                    size_t b, Distance distance, const char* what, std::vector<ReplayEvent>& events) {
   for (size_t i = 0; i < fit.outlier.size(); ++i)
     if (fit.outlier[i]) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "%s outlier rejected: %.6g %s from the smoothed value", what,
-                    distance[i], what[0] == 'p' ? "m" : "arcsec");
+                    distance(i), what[0] == 'p' ? "m" : "arcsec");
       events.push_back({t[i], line[b + i], buf});
     }
 }
@@ -54,7 +57,8 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
   SlidingOptions so;
   so.span_s = o.position_span_s;
   if (n < static_cast<size_t>(so.minPoints())) return out;
-  const std::vector<double> t = slice(series.t_s, b, e);
+  std::vector<double> t_copy;
+  const std::vector<double>& t = runTimes(series.t_s, b, e, t_copy);
   const double period = (t.back() - t.front()) / double(n - 1);
   const double r = out.x[n / 2].r_m.norm();
   if (std::sqrt(kEarthMu_m3_s2 / (r * r * r)) * period > 0.2) return out;  // too sparse
@@ -69,8 +73,13 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
     }
     return y;
   };
-  Eigen::VectorXd sigma = noiseSigmaFromDifferences(rows(0, n));
-  for (int j = 0; j < m; ++j) sigma(j) = std::max(sigma(j), j < 3 ? 1e-3 : 1e-6);
+  Eigen::VectorXd sigma(m);
+  std::vector<double> channel(n);
+  for (int j = 0; j < m; ++j) {
+    for (size_t i = 0; i < n; ++i) channel[i] = j < 3 ? raw[i].r_m[j] : raw[i].v_m_s[j - 3];
+    sigma(j) = std::max(noiseSigmaFromDifferences(channel), j < 3 ? 1e-3 : 1e-6);
+  }
+  std::vector<double>().swap(channel);
   const SlidingFit fit = slidingLeastSquares(
       t, [&](size_t sb, size_t se) {
         if (progress) progress(b + sb);
@@ -93,9 +102,8 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
         out.x[i].v_m_s = (1.0 - w) * sa.v_m_s + w * sc.v_m_s;
       });
   for (const SlidingSegment& seg : fit.segments) out.smoothed |= seg.smoothed;
-  std::vector<double> dist(n);
-  for (size_t i = 0; i < n; ++i) dist[i] = (raw[i].r_m - out.x[i].r_m).norm();
-  reportOutliers(fit, t, series.line, b, dist, "position", events);
+  reportOutliers(
+      fit, t, series.line, b, [&](size_t i) { return (raw[i].r_m - out.x[i].r_m).norm(); }, "position", events);
   return out;
 }
 
@@ -129,7 +137,8 @@ SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t
                                   const std::function<void(size_t)>& progress) {
   SmoothedAttitudes out = rawAttitudes(series, b, e);  // what stands where nothing is smoothed
   const size_t n = e - b;
-  const std::vector<double> t = slice(series.t_s, b, e);
+  std::vector<double> t_copy;
+  const std::vector<double>& t = runTimes(series.t_s, b, e, t_copy);
   const Eigen::Quaterniond* q = series.q_body_from_eci.data() + b;  // the run's samples
   SlidingOptions so;
   so.span_s = o.attitude_span_s;
@@ -184,10 +193,10 @@ SmoothedAttitudes smoothAttitudes(const AttitudeSeries& series, size_t b, size_t
         out.x[i].w_body_eci_rad_s = (1.0 - w) * sa.w_body_eci_rad_s + w * sc.w_body_eci_rad_s;
       });
   for (const SlidingSegment& seg : fit.segments) out.smoothed |= seg.smoothed;
-  std::vector<double> dist(n);
-  for (size_t i = 0; i < n; ++i)
-    dist[i] = q[i].angularDistance(out.x[i].q_body_from_eci) * 206264.80624709636;
-  reportOutliers(fit, t, series.line, b, dist, "attitude", events);
+  reportOutliers(
+      fit, t, series.line, b,
+      [&](size_t i) { return q[i].angularDistance(out.x[i].q_body_from_eci) * 206264.80624709636; },
+      "attitude", events);
   return out;
 }
 

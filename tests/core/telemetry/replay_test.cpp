@@ -131,6 +131,37 @@ TEST(TelemetryReplay, GapStaysAGap) {
   EXPECT_FALSE(TelemetryReplay::build(tm, wide).at(420.0).gap);
 }
 
+TEST(TelemetryReplay, TwoThreadsBuildTheSameReplayAsOne) {
+  // Outliers, a gap and sign flips, so that both blocks report events of their own.
+  Telemetry tm = synth(1.0, 5.0, 10.0, 11, true, {{400.0, 460.0}});
+  tm.samples[600].r_eci_m += Eigen::Vector3d(2000.0, -1000.0, 500.0);
+  tm.samples[300].q_body_from_eci =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * kDegToRad, Eigen::Vector3d::UnitY())) * tm.samples[300].q_body_from_eci;
+  ReplayOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const TelemetryReplay a = TelemetryReplay::build(tm, one), b = TelemetryReplay::build(tm, two);
+  ASSERT_EQ(a.events().size(), b.events().size());
+  EXPECT_GE(a.events().size(), 4u);
+  for (size_t i = 0; i < a.events().size(); ++i) {
+    EXPECT_EQ(a.events()[i].message, b.events()[i].message);
+    EXPECT_EQ(a.events()[i].t_s, b.events()[i].t_s);
+  }
+  EXPECT_EQ(a.positionSummary().outliers, b.positionSummary().outliers);
+  EXPECT_EQ(a.attitudeSummary().runs, b.attitudeSummary().runs);
+  EXPECT_EQ(a.t0_s(), b.t0_s());
+  EXPECT_EQ(a.t1_s(), b.t1_s());
+  for (double t = 0.0; t <= 1200.0; t += 0.25) {  // the same bits
+    const ReplaySample x = a.at(t), y = b.at(t);
+    ASSERT_EQ(x.has_position, y.has_position) << t;
+    ASSERT_EQ(x.has_attitude, y.has_attitude) << t;
+    EXPECT_EQ(x.eci.r_m, y.eci.r_m) << t;
+    EXPECT_EQ(x.eci.v_m_s, y.eci.v_m_s) << t;
+    EXPECT_EQ(x.attitude.q_body_from_eci.coeffs(), y.attitude.q_body_from_eci.coeffs()) << t;
+    EXPECT_EQ(x.attitude.w_body_eci_rad_s, y.attitude.w_body_eci_rad_s) << t;
+  }
+}
+
 TEST(TelemetryReplay, SignFlipsChangeNothing) {
   const TelemetryReplay a = TelemetryReplay::build(synth(1.0, 5.0, 10.0, 7, false));
   const TelemetryReplay b = TelemetryReplay::build(synth(1.0, 5.0, 10.0, 7, true));

@@ -6,19 +6,37 @@
 
 namespace vizir {
 
-Eigen::VectorXd PolynomialFit::value(double t_s) const {
+// Horner's scheme per column, coefficient by coefficient (column-major coeffs: column j's
+// degree + 1 coefficients are contiguous); no temporary vectors.
+void PolynomialFit::value(double t_s, Eigen::VectorXd& out) const {
   const double u = (t_s - t_mid_s) / half_span_s;
-  Eigen::VectorXd out = coeffs.row(coeffs.rows() - 1).transpose();
-  for (Eigen::Index k = coeffs.rows() - 2; k >= 0; --k) out = out * u + coeffs.row(k).transpose();
+  const Eigen::Index n = coeffs.rows(), m = coeffs.cols();
+  out.resize(m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double* c = coeffs.data() + j * n;
+    double v = c[n - 1];
+    for (Eigen::Index k = n - 2; k >= 0; --k) v = v * u + c[k];
+    out[j] = v;
+  }
+}
+
+Eigen::VectorXd PolynomialFit::value(double t_s) const {
+  Eigen::VectorXd out;
+  value(t_s, out);
   return out;
 }
 
 Eigen::VectorXd PolynomialFit::derivative(double t_s) const {
   const double u = (t_s - t_mid_s) / half_span_s;
-  const Eigen::Index n = coeffs.rows();
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(coeffs.cols());
-  for (Eigen::Index k = n - 1; k >= 1; --k) out = out * u + double(k) * coeffs.row(k).transpose();
-  return out / half_span_s;
+  const Eigen::Index n = coeffs.rows(), m = coeffs.cols();
+  Eigen::VectorXd out(m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double* c = coeffs.data() + j * n;
+    double v = 0.0;
+    for (Eigen::Index k = n - 1; k >= 1; --k) v = v * u + double(k) * c[k];
+    out[j] = v / half_span_s;
+  }
+  return out;
 }
 
 PolynomialFit fitPolynomial(const std::vector<double>& t_s, const Eigen::MatrixXd& y,

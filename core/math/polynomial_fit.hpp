@@ -14,6 +14,7 @@ struct PolynomialFit {
   Eigen::MatrixXd coeffs;  ///< (degree + 1) x m, coefficient of u^k in row k
 
   Eigen::VectorXd value(double t_s) const;
+  void value(double t_s, Eigen::VectorXd& out) const;  ///< into out (no allocation once sized)
   Eigen::VectorXd derivative(double t_s) const;  ///< d/dt, per second
 };
 

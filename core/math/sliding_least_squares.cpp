@@ -24,15 +24,15 @@ bool misfit(const std::vector<double>& t, const Eigen::MatrixXd& y, const std::v
             const SlidingSegment& seg, const Eigen::VectorXd& sigma, const SlidingOptions& o) {
   const size_t n = t.size();
   std::vector<double> prod;  // r_k . r_k+1 / m over consecutive used samples
-  Eigen::VectorXd prev;
+  Eigen::VectorXd prev, value, r;
   bool have_prev = false;
   for (size_t i = 0; i < n; ++i) {
     if (!use[i]) {
       if (i + 1 < n && !use[i + 1]) return true;
       continue;
     }
-    const Eigen::VectorXd r =
-        (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
+    seg.fit.value(t[i], value);
+    r = (y.row(static_cast<Eigen::Index>(i)).transpose() - value).cwiseQuotient(sigma);
     if (have_prev) prod.push_back(r.dot(prev) / double(r.size()));
     prev = r;
     have_prev = true;
@@ -71,14 +71,15 @@ SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, 
   // One sample rejected per pass, the worst (an outlier also pulls the fit towards it, so its
   // neighbours' residuals are inflated until it is gone); refit after each.
   const int max_passes = 1 + static_cast<int>(n / 8);
+  Eigen::VectorXd value, r;  // one buffer each for every sample
   for (int pass = 0; pass < max_passes; ++pass) {
     seg.fit = fitPolynomial(t, y, use, o.degree);
     double worst = 0.0, sum2 = 0.0;
     size_t worst_i = n, used = 0;
     for (size_t i = 0; i < n; ++i) {
       if (!use[i]) continue;
-      const Eigen::VectorXd r =
-          (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
+      seg.fit.value(t[i], value);
+      r = (y.row(static_cast<Eigen::Index>(i)).transpose() - value).cwiseQuotient(sigma);
       const double rn = r.norm();
       sum2 += r.squaredNorm();
       ++used;

@@ -24,15 +24,15 @@ bool misfit(const std::vector<double>& t, const Eigen::MatrixXd& y, const std::v
             const SlidingSegment& seg, const Eigen::VectorXd& sigma, const SlidingOptions& o) {
   const size_t n = t.size();
   std::vector<double> prod;  // r_k . r_k+1 / m over consecutive used samples
-  Eigen::VectorXd prev;
+  Eigen::VectorXd prev, value, r;
   bool have_prev = false;
   for (size_t i = 0; i < n; ++i) {
     if (!use[i]) {
       if (i + 1 < n && !use[i + 1]) return true;
       continue;
     }
-    const Eigen::VectorXd r =
-        (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
+    seg.fit.value(t[i], value);
+    r = (y.row(static_cast<Eigen::Index>(i)).transpose() - value).cwiseQuotient(sigma);
     if (have_prev) prod.push_back(r.dot(prev) / double(r.size()));
     prev = r;
     have_prev = true;
@@ -71,14 +71,15 @@ SlidingSegment fitOne(const std::vector<double>& t_s, const Eigen::MatrixXd& y, 
   // One sample rejected per pass, the worst (an outlier also pulls the fit towards it, so its
   // neighbours' residuals are inflated until it is gone); refit after each.
   const int max_passes = 1 + static_cast<int>(n / 8);
+  Eigen::VectorXd value, r;  // one buffer each for every sample
   for (int pass = 0; pass < max_passes; ++pass) {
     seg.fit = fitPolynomial(t, y, use, o.degree);
     double worst = 0.0, sum2 = 0.0;
     size_t worst_i = n, used = 0;
     for (size_t i = 0; i < n; ++i) {
       if (!use[i]) continue;
-      const Eigen::VectorXd r =
-          (y.row(static_cast<Eigen::Index>(i)).transpose() - seg.fit.value(t[i])).cwiseQuotient(sigma);
+      seg.fit.value(t[i], value);
+      r = (y.row(static_cast<Eigen::Index>(i)).transpose() - value).cwiseQuotient(sigma);
       const double rn = r.norm();
       sum2 += r.squaredNorm();
       ++used;
@@ -137,21 +138,17 @@ double overlapWeight(size_t i, const SlidingSegment& earlier, const SlidingSegme
   return std::clamp(double(i - later.begin + 1) / width, 0.0, 1.0);
 }
 
-Eigen::VectorXd noiseSigmaFromDifferences(const Eigen::MatrixXd& y) {
-  const Eigen::Index n = y.rows(), m = y.cols();
-  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(m);
-  if (n < 9) return sigma;
+double noiseSigmaFromDifferences(const std::vector<double>& x) {
+  const size_t n = x.size();
+  if (n < 9) return 0.0;
   static const double c[9] = {1, -8, 28, -56, 70, -56, 28, -8, 1};  // sum of squares 12870
-  for (Eigen::Index j = 0; j < m; ++j) {
-    std::vector<double> d(static_cast<size_t>(n - 8));
-    for (Eigen::Index i = 0; i + 8 < n; ++i) {
-      double x = 0.0;
-      for (int k = 0; k < 9; ++k) x += c[k] * y(i + k, j);
-      d[static_cast<size_t>(i)] = std::abs(x);
-    }
-    sigma(j) = 1.4826 * median(std::move(d)) / std::sqrt(12870.0);
+  std::vector<double> d(n - 8);
+  for (size_t i = 0; i + 8 < n; ++i) {
+    double sum = 0.0;
+    for (int k = 0; k < 9; ++k) sum += c[k] * x[i + static_cast<size_t>(k)];
+    d[i] = std::abs(sum);
   }
-  return sigma;
+  return 1.4826 * median(std::move(d)) / std::sqrt(12870.0);
 }
 
 }  // namespace vizir

@@ -148,6 +148,25 @@ struct RouteSpec {
   double convergence_deg = 20.0;
 };
 
+/// A place to image (issue 17): a point or an area, from the optional "targets" section or a
+/// GeoJSON file (core/mission/targets_geojson.hpp).
+enum class TargetKind { Point, Area };
+
+struct TargetSpec {
+  std::string name;
+  int priority = 0;  ///< larger first (the planner's order: priority, then the earliest window)
+  TargetKind kind = TargetKind::Point;
+  LatLonDeg point_deg;                 ///< a point target
+  std::vector<LatLonDeg> polygon_deg;  ///< an area target: its outer ring, not closed
+};
+
+/// The optional "imaging" section (issue 17): when a target may be imaged and how long a point
+/// target's route is.
+struct ImagingSpec {
+  double min_sun_elevation_deg = 10.0;  ///< the Sun at least this high over the target's horizon
+  double strip_length_km = 20.0;        ///< a point target's route, centred on it
+};
+
 /// The 3D view's camera kinds (ui/render's views): Earth-centred orbit, chase behind the
 /// satellite, through the sensor, free.
 enum class ViewKind { Orbit, Chase, Sensor, Free };
@@ -199,6 +218,8 @@ struct Mission {
   SimulationSpec simulation;
   std::vector<RouteSpec> routes;
   std::optional<ViewSpec> view;  ///< absent: the file has no "view" section
+  std::optional<ImagingSpec> imaging;  ///< absent: the file has no "imaging" section (defaults)
+  std::vector<TargetSpec> targets;     ///< the optional "targets" section
 };
 
 }  // namespace vizir

@@ -2,6 +2,10 @@
 // core/mission).
 #pragma once
 
+#include <functional>
+#include <string>
+#include <vector>
+
 #include "core/mission/json_reader.hpp"
 #include "core/mission/mission.hpp"
 
@@ -11,8 +15,21 @@ namespace vizir::mission_detail {
 /// problems: syntax, types, unknown or missing keys, unknown enum names.
 void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_document);
 
+/// Parses JSON text, recording whole-file problems (empty, nested beyond kMaxJsonDepth, syntax
+/// at its line and column, a number beyond a double) and duplicate keys; false when there is no
+/// document.
+bool parseJsonDocument(const std::string& text, Json& doc, Diagnostics& d);
+
 /// Checks the values of `m` (ranges, cross-field rules); see the rule list in
 /// mission_validate.cpp. Paths are those the keys have in the file.
 void validateInto(const Mission& m, Diagnostics& d);
+
+/// Where target i's field is in the file being read (field "" the target itself, "name",
+/// "priority", "point", "polygon"): the scenario's /targets/i/..., or a GeoJSON feature's members.
+using TargetPointer = std::function<std::string(size_t index, const char* field)>;
+
+/// The value rules of targets (mission_validate.cpp's list), for the scenario and GeoJSON alike.
+void validateTargets(const std::vector<TargetSpec>& targets, const TargetPointer& where,
+                     Diagnostics& d);
 
 }  // namespace vizir::mission_detail

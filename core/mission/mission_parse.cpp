@@ -418,6 +418,51 @@ void parseView(const Json* v, std::optional<ViewSpec>& out, Diagnostics& d) {
   });
 }
 
+// ---- imaging and targets (issue 17) ------------------------------------------------------------
+
+void parseImaging(const Json* v, std::optional<ImagingSpec>& out, Diagnostics& d) {
+  ObjectReader r(v, "/imaging", d);
+  if (!r.present()) return;
+  ImagingSpec spec;
+  r.number("min_sun_elevation_deg", spec.min_sun_elevation_deg);
+  r.number("strip_length_km", spec.strip_length_km);
+  r.finish();
+  out = spec;
+}
+
+/// A target: "name", optional "priority", and exactly one of "point_deg" (a point) or
+/// "polygon_deg" (an area).
+void parseTarget(const Json& v, const std::string& path, TargetSpec& t, Diagnostics& d) {
+  ObjectReader r(&v, path, d);
+  if (!r.present()) return;
+  if (const Json* n = r.require("name")) readString(*n, r.pathOf("name"), d, t.name);
+  r.integer("priority", t.priority);
+  const Json* point = r.get("point_deg");
+  const Json* polygon = r.get("polygon_deg");
+  if (point && polygon)
+    d.add(r.pathOf("polygon_deg"), "a target is a point (point_deg) or an area (polygon_deg), not both");
+  else if (!point && !polygon)
+    d.add(path, "a target needs point_deg (a point) or polygon_deg (an area)");
+  if (point && !polygon) {
+    t.kind = TargetKind::Point;
+    readLatLon(*point, r.pathOf("point_deg"), d, t.point_deg);
+  } else if (polygon && !point) {
+    t.kind = TargetKind::Area;
+    readPoints(*polygon, r.pathOf("polygon_deg"), d, t.polygon_deg);
+  }
+  r.finish();
+}
+
+void parseTargets(const Json* v, std::vector<TargetSpec>& targets, Diagnostics& d) {
+  if (!v) return;
+  if (!v->is_array()) {
+    d.add("/targets", "expected an array of targets, got " + describeType(*v));
+    return;
+  }
+  targets.assign(v->size(), TargetSpec{});
+  for (size_t i = 0; i < v->size(); ++i) parseTarget((*v)[i], childPath("/targets", i), targets[i], d);
+}
+
 /// The byte offset where arrays and objects first nest deeper than kMaxJsonDepth (outside
 /// strings), or npos. Checked before parsing: a value nested 100,000 deep must not reach the
 /// parser's or the document's recursion.
@@ -490,25 +535,23 @@ Json parseRejectingDuplicates(const std::string& text, Diagnostics& d) {
 
 }  // namespace
 
-void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_document) {
-  have_document = false;
+bool parseJsonDocument(const std::string& text, Json& doc, Diagnostics& d) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     d.addFile("the file is empty");
-    return;
+    return false;
   }
   if (const size_t deep = tooDeepAt(text); deep != std::string::npos) {
     d.addFile(lineColumn(text, deep) + ": arrays and objects nested more than " +
               std::to_string(kMaxJsonDepth) + " deep (README, Limits)");
-    return;
+    return false;
   }
-  Json doc;
   try {
     doc = parseRejectingDuplicates(text, d);
   } catch (const Json::parse_error& e) {
     // e.byte: 1-based index of the character at which the parser stopped.
     const size_t pos = e.byte == 0 ? 0 : e.byte - 1;
     d.addFile(lineColumn(text, pos) + ": JSON syntax error: " + stripNlohmannPrefix(e.what()));
-    return;
+    return false;
   } catch (const Json::out_of_range& e) {
     // Number overflow ("1e999" would be infinity): nlohmann names the token but not its place.
     std::string what = stripNlohmannPrefix(e.what()), where;
@@ -518,11 +561,18 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
       if (at != std::string::npos) where = lineColumn(text, at) + ": ";
     }
     d.addFile(where + "number out of range (not a finite double): " + what);
-    return;
+    return false;
   } catch (const Json::exception& e) {
     d.addFile(std::string("JSON error: ") + stripNlohmannPrefix(e.what()));
-    return;
+    return false;
   }
+  return true;
+}
+
+void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_document) {
+  have_document = false;
+  Json doc;
+  if (!parseJsonDocument(text, doc, d)) return;
   ObjectReader root(&doc, "", d);
   if (!root.present()) return;
   have_document = true;
@@ -545,6 +595,8 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
   parseSimulation(root.get("simulation"), m.simulation, d);
   parseRoutes(root.get("routes"), m.routes, d);
   parseView(root.get("view"), m.view, d);
+  parseImaging(root.get("imaging"), m.imaging, d);
+  parseTargets(root.get("targets"), m.targets, d);
   root.finish();
 }
 

@@ -49,6 +49,10 @@
 //          sensor_fov_deg in (0, 170); satellite_scale_m > 0. free: the three vectors finite,
 //          eye != centre, free_up_eci not zero nor parallel to centre - eye (sine of the angle
 //          > 1e-6).
+// imaging  (optional) min_sun_elevation_deg in [-90, 90]; strip_length_km in (0, 1000].
+// targets  (optional) name non-empty and unique; priority in [0, 1000]; a point a valid point;
+//          an area >= 3 polygon_deg points, each valid, none equal to the previous one nor the
+//          last to the first (the ring is closed by the reader).
 // Not checked here (needs the orbit geometry): an orthodromic/curve duration_s longer than the
 // route's length allows; that is the route builder's error.
 #include <algorithm>
@@ -500,7 +504,37 @@ void checkSimulationWork(Checker& c, const Mission& m) {
                                       " (README, Limits): give a larger period_s");
 }
 
+void checkImaging(Checker& c, const ImagingSpec& im) {
+  c.range("/imaging/min_sun_elevation_deg", im.min_sun_elevation_deg, -90.0, 90.0, "elevation");
+  c.range("/imaging/strip_length_km", im.strip_length_km, 0.0, 1000.0, "length", true);
+}
+
 }  // namespace
+
+void validateTargets(const std::vector<TargetSpec>& targets, const TargetPointer& where,
+                     Diagnostics& d) {
+  Checker c(d);
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const TargetSpec& t = targets[i];
+    if (t.name.empty()) c.add(where(i, "name"), "a target needs a non-empty name");
+    for (size_t j = 0; j < i; ++j)
+      if (!t.name.empty() && targets[j].name == t.name) {
+        c.add(where(i, "name"), "target name \"" + t.name + "\" is also target " + std::to_string(j) +
+                                    "'s (names must be unique)");
+        break;
+      }
+    if (t.priority < 0 || t.priority > 1000)
+      c.add(where(i, "priority"), "priority " + std::to_string(t.priority) + " is outside [0, 1000]");
+    if (t.kind == TargetKind::Point) {
+      checkPoint(c, where(i, "point"), t.point_deg);
+    } else {
+      const std::string p = where(i, "polygon");
+      checkPoints(c, p, t.polygon_deg, 3, "an area target");
+      if (t.polygon_deg.size() >= 3 && samePoint(t.polygon_deg.front(), t.polygon_deg.back()))
+        c.add(childPath(p, t.polygon_deg.size() - 1), "the last point repeats the first (the ring is closed by itself)");
+    }
+  }
+}
 
 void validateInto(const Mission& m, Diagnostics& d) {
   Checker c(d);
@@ -519,6 +553,13 @@ void validateInto(const Mission& m, Diagnostics& d) {
   checkRoutes(c, m.routes, m.camera.arrays.size());
   checkSimulationWork(c, m);
   if (m.view) checkView(c, *m.view);
+  if (m.imaging) checkImaging(c, *m.imaging);
+  validateTargets(m.targets, [](size_t i, const char* field) {
+    const std::string base = childPath("/targets", i);
+    const std::string f = field;
+    if (f.empty()) return base;
+    return base + "/" + (f == "point" ? "point_deg" : f == "polygon" ? "polygon_deg" : f);
+  }, d);
 }
 
 }  // namespace vizir::mission_detail

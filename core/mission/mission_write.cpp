@@ -156,6 +156,17 @@ Json viewJson(const ViewSpec& v) {
   return j;
 }
 
+Json targetJson(const TargetSpec& t) {
+  Json j;
+  j["name"] = t.name;
+  j["priority"] = t.priority;
+  if (t.kind == TargetKind::Point)
+    j["point_deg"] = Json::array({t.point_deg.lat_deg, t.point_deg.lon_deg});
+  else
+    j["polygon_deg"] = points(t.polygon_deg);
+  return j;
+}
+
 }  // namespace
 
 std::string missionToJson(const Mission& m) {
@@ -181,6 +192,14 @@ std::string missionToJson(const Mission& m) {
   j["routes"] = Json::array();
   for (const auto& r : m.routes) j["routes"].push_back(routeJson(r));
   if (m.view) j["view"] = viewJson(*m.view);  // only a file that has the section gets it back
+  if (m.imaging) {
+    j["imaging"]["min_sun_elevation_deg"] = m.imaging->min_sun_elevation_deg;
+    j["imaging"]["strip_length_km"] = m.imaging->strip_length_km;
+  }
+  if (!m.targets.empty()) {
+    j["targets"] = Json::array();
+    for (const TargetSpec& t : m.targets) j["targets"].push_back(targetJson(t));
+  }
   // Invalid UTF-8 in an in-memory name is replaced rather than thrown on.
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

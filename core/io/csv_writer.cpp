@@ -29,6 +29,18 @@ CsvRow& CsvRow::add(const std::string& s) {
   return *this;
 }
 
+CsvRow& CsvRow::addText(const std::string& s) {
+  sep();
+  if (s.find_first_of(",\"\r\n") == std::string::npos) {
+    text_ += s;
+    return *this;
+  }
+  text_ += '"';
+  for (char c : s) text_ += c == '"' ? std::string("\"\"") : std::string(1, c);
+  text_ += '"';
+  return *this;
+}
+
 CsvRow& CsvRow::empty() {
   sep();
   return *this;

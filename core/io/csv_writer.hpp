@@ -14,6 +14,9 @@ class CsvRow {
   CsvRow& add(double x);  ///< NaN or infinity print as an empty field
   CsvRow& add(int x);
   CsvRow& add(const std::string& text);
+  /// Free text (names, messages): quoted as RFC 4180 says when it holds a comma, a quote or a
+  /// line break.
+  CsvRow& addText(const std::string& text);
   CsvRow& empty();
   const std::string& text() const { return text_; }
   /// Empties the row, keeping its buffer (one row object for a whole file).

@@ -39,6 +39,18 @@ double pathLength_m(const Ellipsoid& earth, const std::vector<LatLonDeg>& points
 
 }  // namespace
 
+double pathImagingTime_s(const Mission& mission, const GuidanceEnvironment& env,
+                         const std::vector<LatLonDeg>& points, double height_m, double t_s) {
+  const SpacecraftSample sc = env.at(t_s);
+  const LatLonDeg& p = points[points.size() / 2];
+  const Eigen::Vector3d target =
+      env.ellipsoid().toEcef_m({p.lat_deg * kDegToRad, p.lon_deg * kDegToRad, height_m});
+  const double range_m = (target - sc.ecef.r_m).norm();
+  const double ground_speed_m_s =
+      mission.camera.image_speed_mm_s * 1e-3 * range_m / mission.camera.focal_length_m;
+  return pathLength_m(env.ellipsoid(), points) / ground_speed_m_s;
+}
+
 std::optional<RouteStart> bestRouteStart(const Mission& mission, const RouteSpec& spec,
                                          const std::vector<LatLonDeg>& points,
                                          const GuidanceEnvironment& env, double t0_s, double t1_s) {
@@ -57,13 +69,7 @@ std::optional<RouteStart> bestRouteStart(const Mission& mission, const RouteSpec
       case RouteKind::Track: duration = spec.duration_s.value_or(kDefaultTrackDuration_s); break;
       case RouteKind::Orthodromic:
       case RouteKind::Curve: {
-        const SpacecraftSample sc = env.at(m.x);
-        const LatLonDeg& p = points[points.size() / 2];
-        const Eigen::Vector3d target =
-            env.ellipsoid().toEcef_m({p.lat_deg * kDegToRad, p.lon_deg * kDegToRad, spec.height_m});
-        const double range_m = (target - sc.ecef.r_m).norm();
-        const double ground_speed_m_s = mission.camera.image_speed_mm_s * 1e-3 * range_m / mission.camera.focal_length_m;
-        duration = pathLength_m(env.ellipsoid(), points) / ground_speed_m_s;
+        duration = pathImagingTime_s(mission, env, points, spec.height_m, m.x);
         if (spec.duration_s) duration = std::min(duration, *spec.duration_s);
         break;
       }

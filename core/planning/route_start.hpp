@@ -26,6 +26,12 @@ struct RouteStart {
   TimeWindow window;          ///< the visibility window chosen
 };
 
+/// A path route's imaging time seen from the spacecraft at t: the length of the polyline over the
+/// boresight's ground speed V* rho / f (000 §2: the image moves at V* on the detector), rho the
+/// range at t to its middle point.
+double pathImagingTime_s(const Mission& mission, const GuidanceEnvironment& env,
+                         const std::vector<LatLonDeg>& points, double height_m, double t_s);
+
 /// Best start of `spec` with the given points (the document's, or the ones being drawn) over
 /// [t0_s, t1_s] of env; nullopt without points or when no window holds the route.
 std::optional<RouteStart> bestRouteStart(const Mission& mission, const RouteSpec& spec,

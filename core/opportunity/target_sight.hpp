@@ -1,0 +1,50 @@
+// How the spacecraft sees a target (issue 17): the target's points in ECEF with their ellipsoid
+// normals (a point target: one; an area: its polygon's vertices, so "the whole area fits" when
+// every vertex does) and its centre. At an instant:
+//  - off-nadir angle of a point: the angle at the spacecraft between the geocentric nadir -r and
+//    the sight P - r (guidance.csv's off_nadir_deg; route_visibility.hpp's lookAt);
+//  - above the horizon: (r - P) . n > 0, n the ellipsoid normal at P;
+//  - Sun elevation: asin(s . n), s the geocentric Sun direction (core/earth/sun.hpp, ERFA's
+//    eraEpv00) in ECEF; the parallax of the Sun seen from the surface (R / 1 AU = 4e-5 rad) is
+//    neglected;
+//  - central angle: between r and the centre's geocentric direction, smooth through the pass and
+//    least at the closest approach (the off-nadir angle grows with it on the visible side).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/earth/ellipsoid.hpp"
+#include "core/guidance/guidance_environment.hpp"
+#include "core/mission/mission.hpp"
+
+namespace vizir {
+
+class TargetSight {
+ public:
+  TargetSight(const Ellipsoid& earth, const TargetSpec& target);
+
+  /// The largest off-nadir angle of the target's points from the spacecraft at `sc` (deg); 180
+  /// when one of them is below its horizon.
+  double worstOffNadirDeg(const SpacecraftSample& sc) const;
+  /// The smallest Sun elevation over the target's points (deg), the Sun's direction in ECEF.
+  double lowestSunElevationDeg(const Eigen::Vector3d& sun_ecef) const;
+  /// The Sun elevation at the target's centre (deg).
+  double centreSunElevationDeg(const Eigen::Vector3d& sun_ecef) const;
+  /// Angle between the spacecraft's radius and the centre's geocentric direction (rad).
+  double centralAngle_rad(const SpacecraftSample& sc) const;
+
+  const std::vector<Eigen::Vector3d>& points_ecef_m() const { return points_; }
+  const Eigen::Vector3d& centre_ecef_m() const { return centre_; }
+
+ private:
+  std::vector<Eigen::Vector3d> points_, normals_;
+  Eigen::Vector3d centre_, centre_normal_, centre_dir_;
+};
+
+/// The Sun's geocentric direction in ECEF at t (ERFA eraEpv00 in GCRF, turned by the
+/// environment's Earth rotation).
+Eigen::Vector3d sunDirectionEcef(const GuidanceEnvironment& env, double t_s);
+
+}  // namespace vizir

@@ -130,7 +130,10 @@ std::vector<ImagingWindow> imagingWindows(const GuidanceEnvironment& env, const 
       ImagingWindow w;
       w.t0_s = c;
       w.t1_s = d;
-      const Minimum1d best = d > c ? brentMinimize(offNadir, c, d, kEdgeTolerance_s) : Minimum1d{c, offNadir(c)};
+      // Brent finds an inner minimum; a window cut by the Sun may have its least angle at an end.
+      Minimum1d best = d > c ? brentMinimize(offNadir, c, d, kEdgeTolerance_s) : Minimum1d{c, offNadir(c)};
+      for (double end : {c, d})
+        if (const double f = offNadir(end); f < best.f) best = {end, f};
       w.min_off_nadir_deg = best.f;
       w.t_min_off_nadir_s = best.x;
       w.sun_elevation_deg = sight.centreSunElevationDeg(sunDirectionEcef(env, 0.5 * (c + d)));

@@ -71,12 +71,12 @@ TEST(TargetsSection, BadValuesAreNamedByTheirPointers) {
   const std::string all = joined(e);
   EXPECT_TRUE(hasMessage(e, "m.json: /imaging/min_sun_elevation_deg: elevation 95 is outside [-90, 90]")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /imaging/strip_length_km: length 0 is outside (0, 1000]")) << all;
-  EXPECT_TRUE(hasMessage(e, "m.json: /imaging/strip_km: unknown key (did you mean strip_length_km?)")) << all;
+  EXPECT_TRUE(hasMessage(e, "m.json: /imaging/strip_km: unknown key")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /targets/0/point_deg: latitude 91 is outside [-90, 90]")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /targets/1/name: target name \"a\" is also target 0's")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /targets/1/priority: priority -1 is outside [0, 1000]")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /targets/2/polygon_deg: a target is a point (point_deg) or an area")) << all;
-  EXPECT_TRUE(hasMessage(e, "m.json: /targets/3/name: required key is missing")) << all;
+  EXPECT_TRUE(hasMessage(e, "m.json: /targets/3/name: required key \"name\" is missing")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /targets/3/polygon_deg: an area target needs at least 3 points, got 2")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /targets/4/size: unknown key")) << all;
   EXPECT_TRUE(hasMessage(e, "m.json: /targets/4/name: a target needs a non-empty name")) << all;

@@ -1,0 +1,37 @@
+# windows.csv of `vizir-cli opportunities`: the columns of the README, at least one window, each
+# with start < end, an off-nadir minimum inside it and a known verdict.
+#   cmake -DCSV=windows.csv -P opportunities_rows.cmake
+cmake_policy(SET CMP0007 NEW)  # empty fields are list elements
+cmake_policy(SET CMP0054 NEW)  # "ok" is a string, not a variable
+file(STRINGS ${CSV} rows)
+list(POP_FRONT rows header)
+set(expected "target,start_s,end_s,start_utc,end_utc,min_off_nadir_deg,t_min_off_nadir_s,sun_elevation_deg,law,smear_px,verdict,route_start_s,route_end_s,note")
+if(NOT header STREQUAL expected)
+  message(FATAL_ERROR "${CSV}: header\n  ${header}\nexpected\n  ${expected}")
+endif()
+list(LENGTH rows n)
+if(n LESS 5)
+  message(FATAL_ERROR "${CSV}: ${n} windows in a day of ten targets")
+endif()
+set(n_ok 0)
+foreach(row ${rows})
+  string(REGEX REPLACE "\"[^\"]*\"" "text" row "${row}")  # quoted notes hold commas
+  string(REPLACE "," ";" f "${row}")
+  list(GET f 1 t0)
+  list(GET f 2 t1)
+  list(GET f 6 tmin)
+  list(GET f 10 verdict)
+  if(NOT t0 LESS t1 OR tmin LESS t0 OR tmin GREATER t1)
+    message(FATAL_ERROR "${CSV}: window [${t0}, ${t1}] with its minimum at ${tmin}: ${row}")
+  endif()
+  if(NOT verdict MATCHES "^(ok|smear over 0.5 px|too curved|no answer)$")
+    message(FATAL_ERROR "${CSV}: verdict '${verdict}': ${row}")
+  endif()
+  if(verdict STREQUAL "ok")
+    math(EXPR n_ok "${n_ok} + 1")
+  endif()
+endforeach()
+if(n_ok EQUAL 0)
+  message(FATAL_ERROR "${CSV}: no window is ok")
+endif()
+message(STATUS "${n} windows, ${n_ok} ok")

@@ -1,4 +1,4 @@
-// What `opportunities` and `plan` read (issue 17): the scenario, its targets (from --targets
+// What `opportunities` and `plan` read: the scenario, its targets (from --targets
 // T.geojson, else the scenario's "targets" section) and the span --from T0 --to T1 (seconds from
 // the epoch, within README's Limits).
 #pragma once

@@ -148,7 +148,7 @@ struct RouteSpec {
   double convergence_deg = 20.0;
 };
 
-/// A place to image (issue 17): a point or an area, from the optional "targets" section or a
+/// A place to image: a point or an area, from the optional "targets" section or a
 /// GeoJSON file (core/mission/targets_geojson.hpp).
 enum class TargetKind { Point, Area };
 
@@ -160,7 +160,7 @@ struct TargetSpec {
   std::vector<LatLonDeg> polygon_deg;  ///< an area target: its outer ring, not closed
 };
 
-/// The optional "imaging" section (issue 17): when a target may be imaged and how long a point
+/// The optional "imaging" section: when a target may be imaged and how long a point
 /// target's route is.
 struct ImagingSpec {
   double min_sun_elevation_deg = 10.0;  ///< the Sun at least this high over the target's horizon

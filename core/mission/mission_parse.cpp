@@ -418,7 +418,7 @@ void parseView(const Json* v, std::optional<ViewSpec>& out, Diagnostics& d) {
   });
 }
 
-// ---- imaging and targets (issue 17) ------------------------------------------------------------
+// ---- imaging and targets ------------------------------------------------------------
 
 void parseImaging(const Json* v, std::optional<ImagingSpec>& out, Diagnostics& d) {
   ObjectReader r(v, "/imaging", d);

@@ -1,4 +1,4 @@
-// Targets from a GeoJSON file (RFC 7946; issue 17): a FeatureCollection (or a single Feature) of
+// Targets from a GeoJSON file (RFC 7946): a FeatureCollection (or a single Feature) of
 // Point features (point targets) and Polygon features (area targets: the outer ring, closed as
 // GeoJSON requires, its closing point dropped; holes are refused). Each feature's properties:
 // "name" (a non-empty string, unique) and optionally "priority" (a whole number in [0, 1000],

@@ -1,4 +1,4 @@
-// Imaging opportunities of a list of targets over [t0, t1] (issue 17): the one computation of
+// Imaging opportunities of a list of targets over [t0, t1]: the one computation of
 // `vizir-cli opportunities` and the window's Targets dock. For each target, every window
 // (window_search.hpp) with the route the plan would fly there and what its guidance predicts
 // (target_route.hpp).

@@ -1,4 +1,4 @@
-// A day's plan from targets (issue 17; `vizir-cli plan` and the Targets dock's Plan): one route
+// A day's plan from targets (`vizir-cli plan` and the Targets dock's Plan): one route
 // per target that can be fitted, added to the scenario's routes.
 //  1. The opportunities of every target (opportunities.hpp); only windows whose route's
 //     guidance predicts a smear within 0.5 px (verdict ok) are candidates.

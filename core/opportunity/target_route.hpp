@@ -1,4 +1,4 @@
-// The route the plan flies to image a target in one of its windows (issue 17), and what that
+// The route the plan flies to image a target in one of its windows, and what that
 // route's guidance predicts there.
 //  - A point target: an orthodromic route of imaging.strip_length_km centred on the point, along
 //    the image's direction (the ground track's: the spacecraft's velocity relative to the Earth

@@ -1,4 +1,4 @@
-// How the spacecraft sees a target (issue 17): the target's points in ECEF with their ellipsoid
+// How the spacecraft sees a target: the target's points in ECEF with their ellipsoid
 // normals (a point target: one; an area: its polygon's vertices, so "the whole area fits" when
 // every vertex does) and its centre. At an instant:
 //  - off-nadir angle of a point: the angle at the spacecraft between the geocentric nadir -r and

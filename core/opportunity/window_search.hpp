@@ -1,4 +1,4 @@
-// The windows in which a target can be imaged (issue 17): every interval of [t0, t1] in which
+// The windows in which a target can be imaged: every interval of [t0, t1] in which
 // each of the target's points (target_sight.hpp) is above its horizon and within
 // spacecraft.max_off_nadir_deg of the geocentric nadir, and the Sun stands at least
 // imaging.min_sun_elevation_deg above each point's horizon.

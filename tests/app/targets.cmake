@@ -1,4 +1,4 @@
-# Targets, opportunities and a day's plan (issue 17).
+# Targets, opportunities and a day's plan.
 set(_demo ${PROJECT_SOURCE_DIR}/resources/missions/demo.json)
 set(_targets ${PROJECT_SOURCE_DIR}/resources/targets/demo_targets.geojson)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/targets_work)

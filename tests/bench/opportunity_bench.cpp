@@ -1,4 +1,4 @@
-// One day of ten targets (resources/targets/demo_targets.geojson on the demo mission, issue 17;
+// One day of ten targets (resources/targets/demo_targets.geojson on the demo mission;
 // goal: well under a second): the windows alone, the whole `opportunities` computation (each
 // window's route and its guidance), and, as the baseline of the same process, the ephemeris and
 // Earth rotation of the day (GuidanceEnvironment) that both start with. Report the ratios.

@@ -1,4 +1,4 @@
-# `vizir-cli plan` and what its result must pass (issue 17): the planned scenario has the
+# `vizir-cli plan` and what its result must pass: the planned scenario has the
 # scenario's routes plus at least two planned ones and the targets section, and `check`,
 # `guidance` and `simulate` accept it (exit 0).
 #   cmake -DCLI=vizir-cli -DSCENARIO=m.json -DTARGETS=t.geojson -DFROM=0 -DTO=T -DWORK=dir -P plan_chain.cmake

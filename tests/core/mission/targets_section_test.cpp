@@ -1,5 +1,5 @@
 // The optional "targets" and "imaging" sections of a scenario, and targets read from GeoJSON
-// (issue 17): defaults, round trip, and every bad value named by its JSON pointer.
+//: defaults, round trip, and every bad value named by its JSON pointer.
 #include <gtest/gtest.h>
 
 #include <algorithm>

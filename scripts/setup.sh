@@ -16,7 +16,8 @@ done
 core_pkgs=(build-essential cmake ninja-build ccache pkg-config git
            libeigen3-dev libgeographiclib-dev liberfa-dev nlohmann-json3-dev libpugixml-dev
            libgtest-dev libgmock-dev googletest libbenchmark-dev librapidcheck-dev clang
-           python3)  # python3: tests/app/readback (standard library only)
+           python3 python3-sgp4)  # python3: tests/app/readback (standard library only);
+           # python3-sgp4: SGP4's verification set and Vallado's reference output (sgp4_test)
 gui_pkgs=(qt6-base-dev qt6-base-private-dev qt6-3d-dev libqt6opengl6-dev qt6-charts-dev
           libosmesa6-dev libgl-dev xvfb xauth xplanet-images fonts-dejavu-core
           libxkbcommon-dev libfontconfig-dev ffmpeg)  # ffmpeg: render --video

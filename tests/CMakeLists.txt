@@ -7,6 +7,13 @@ add_executable(vizir_core_tests ${VIZIR_CORE_TEST_SOURCES})
 target_link_libraries(vizir_core_tests PRIVATE vizir_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(vizir_core_tests PRIVATE
   VIZIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VIZIR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+# SGP4's verification set and Vallado's reference output, as Debian's python3-sgp4 installs them
+# (scripts/setup.sh); tests/core/orbit/sgp4_test.cpp reads them there.
+file(GLOB VIZIR_SGP4_HINTS /usr/lib/python3/dist-packages/sgp4 /usr/lib/python3*/site-packages/sgp4)
+find_path(VIZIR_SGP4_DATA_DIR SGP4-VER.TLE PATHS ${VIZIR_SGP4_HINTS} NO_DEFAULT_PATH)
+if(VIZIR_SGP4_DATA_DIR)
+  target_compile_definitions(vizir_core_tests PRIVATE VIZIR_SGP4_DATA_DIR="${VIZIR_SGP4_DATA_DIR}")
+endif()
 find_package(rapidcheck QUIET)
 if(rapidcheck_FOUND)
   target_link_libraries(vizir_core_tests PRIVATE rapidcheck)

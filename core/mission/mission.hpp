@@ -22,7 +22,7 @@ struct LatLonDeg {
 
 enum class EllipsoidKind { Wgs84, Krasovsky };
 
-enum class OrbitKind { Circular, Keplerian, SunSynchronous };
+enum class OrbitKind { Circular, Keplerian, SunSynchronous, Tle, Ephemeris };
 
 /// Orbit at the scenario epoch. Angles are referred to ECI (GCRF): `raan_deg` is the right
 /// ascension of the ascending node, not its Greenwich longitude.
@@ -41,9 +41,20 @@ struct OrbitSpec {
   double true_anomaly_deg = 0.0;
   // sun_synchronous: local time of the ascending node, hours
   double ltan_h = 10.5;
-  // "perturbations": ["j2"] (default) or [] for two-body
+  // "perturbations": ["j2"] (default) or [] for two-body (circular, keplerian, sun_synchronous)
   bool j2 = true;
+  // tle: the two lines of a NORAD two-line element set, propagated by SGP4 (core/orbit/tle.hpp)
+  std::string tle_line1, tle_line2;
+  // ephemeris: a CCSDS OEM or telemetry CSV, as written in the file (relative to base_dir)
+  std::string ephemeris_file;
+  /// Not a key: the folder a relative ephemeris_file is read from, the scenario file's (set by
+  /// loadMission); empty: the working directory.
+  std::string base_dir;
 };
+
+/// ephemeris_file as the program opens it: as written when absolute or base_dir is empty, else
+/// base_dir/ephemeris_file.
+std::string ephemerisPath(const OrbitSpec& o);
 
 /// A working part of a detector array in the focal plane (002 §1.3): centre (x, z), half-length
 /// along z (the array's rows run across the image motion), optional compensation zones (002 §4.2).

@@ -15,4 +15,11 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
 /// mission_validate.cpp. Paths are those the keys have in the file.
 void validateInto(const Mission& m, Diagnostics& d);
 
+/// The folder of a scenario file ("." for a bare name): base_dir of what it names.
+std::string folderOf(const std::string& scenario_path);
+
+/// `o` as a scenario in `folder` names it: base_dir = folder, a relative ephemeris_file
+/// re-expressed relative to it (so that saving elsewhere keeps pointing at the same file).
+OrbitSpec rebasedOrbit(const OrbitSpec& o, const std::string& folder);
+
 }  // namespace vizir::mission_detail

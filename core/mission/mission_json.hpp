@@ -22,10 +22,13 @@ class ScenarioError : public InputError {
 };
 
 /// Parses and validates scenario text. `file_label` prefixes every message. Omitted keys take
-/// the defaults of interfaces.md. Throws ScenarioError listing every problem found.
-Mission parseMission(const std::string& text, const std::string& file_label);
+/// the defaults of interfaces.md. `base_dir`: the folder the files it names are relative to
+/// (OrbitSpec::base_dir; "" the working directory). Throws ScenarioError listing every problem.
+Mission parseMission(const std::string& text, const std::string& file_label,
+                     const std::string& base_dir = "");
 
-/// Reads and parses a file; an unreadable or empty file is a ScenarioError too.
+/// Reads and parses a file (relative files it names are read from its folder); an unreadable or
+/// empty file is a ScenarioError too.
 Mission loadMission(const std::string& path);
 
 /// loadMission, and the rule of the commands that compute the routes (check, guidance, simulate,
@@ -38,7 +41,8 @@ Mission loadMissionWithRoutes(const std::string& path);
 /// gives back an identical Mission, and serialising that gives identical text.
 std::string missionToJson(const Mission& m);
 
-/// Writes missionToJson(m) to `path` atomically (temp file + rename).
+/// Writes missionToJson(m) to `path` atomically (temp file + rename); a relative ephemeris file
+/// is written relative to `path`'s folder (the same file as before).
 void saveMission(const Mission& m, const std::string& path);
 
 /// Validates a Mission built in memory (the GUI's edits) with the same rules and messages as

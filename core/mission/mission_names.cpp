@@ -15,6 +15,8 @@ const char* toString(OrbitKind k) {
     case OrbitKind::Circular: return "circular";
     case OrbitKind::Keplerian: return "keplerian";
     case OrbitKind::SunSynchronous: return "sun_synchronous";
+    case OrbitKind::Tle: return "tle";
+    case OrbitKind::Ephemeris: return "ephemeris";
   }
   return "?";
 }
@@ -57,7 +59,8 @@ std::optional<EllipsoidKind> ellipsoidFromString(const std::string& s) {
 }
 
 std::optional<OrbitKind> orbitKindFromString(const std::string& s) {
-  for (auto k : {OrbitKind::Circular, OrbitKind::Keplerian, OrbitKind::SunSynchronous})
+  for (auto k : {OrbitKind::Circular, OrbitKind::Keplerian, OrbitKind::SunSynchronous,
+                 OrbitKind::Tle, OrbitKind::Ephemeris})
     if (s == toString(k)) return k;
   return std::nullopt;
 }

@@ -59,15 +59,25 @@ const KeyList kCircularKeys{"altitude_km", "inclination_deg", "raan_deg", "arg_l
 const KeyList kKeplerianKeys{"a_km",     "e",         "inclination_deg", "raan_deg",
                              "arg_perigee_deg", "true_anomaly_deg"};
 const KeyList kSunSyncKeys{"altitude_km", "ltan_h", "arg_latitude_deg"};
+const KeyList kTleKeys{"tle_line1", "tle_line2"};
+const KeyList kEphemerisKeys{"file"};
+const KeyList kPerturbationsKey{"perturbations"};  // of the analytic kinds only
+const std::vector<const KeyList*> kAllOrbitKeys{&kCircularKeys, &kKeplerianKeys, &kSunSyncKeys,
+                                                &kTleKeys, &kEphemerisKeys, &kPerturbationsKey};
 
 const KeyList& orbitKeys(OrbitKind k) {
+  static const KeyList none;
   switch (k) {
     case OrbitKind::Circular: return kCircularKeys;
     case OrbitKind::Keplerian: return kKeplerianKeys;
     case OrbitKind::SunSynchronous: return kSunSyncKeys;
+    case OrbitKind::Tle:
+    case OrbitKind::Ephemeris: return none;  // string keys, read by parseOrbit
   }
   return kCircularKeys;
 }
+
+bool analytic(OrbitKind k) { return k != OrbitKind::Tle && k != OrbitKind::Ephemeris; }
 
 void parsePerturbations(const Json& v, const std::string& path, Diagnostics& d, bool& j2) {
   if (!v.is_array()) {
@@ -102,17 +112,27 @@ void parseOrbit(const Json* v, OrbitSpec& o, Diagnostics& d) {
       kind = orbitKindFromString(s);
       if (!kind)
         d.add(r.pathOf("kind"), "unknown orbit kind \"" + s +
-                                    "\" (expected circular, keplerian or sun_synchronous)");
+                                    "\" (expected circular, keplerian, sun_synchronous, tle or ephemeris)");
     }
   }
-  if (const Json* p = r.get("perturbations")) parsePerturbations(*p, r.pathOf("perturbations"), d, o.j2);
   if (!kind) {  // unknown kind: accept the keys of every kind, read none of them
-    for (const KeyList* keys : {&kCircularKeys, &kKeplerianKeys, &kSunSyncKeys})
+    for (const KeyList* keys : kAllOrbitKeys)
       for (const char* key : *keys) r.get(key);
     r.finish();
     return;
   }
   o.kind = *kind;
+  if (analytic(*kind)) {
+    if (const Json* p = r.get("perturbations")) parsePerturbations(*p, r.pathOf("perturbations"), d, o.j2);
+  } else {
+    o.j2 = false;  // SGP4 and a file carry their own perturbations
+  }
+  if (*kind == OrbitKind::Tle) {
+    if (const Json* x = r.require("tle_line1")) readString(*x, r.pathOf("tle_line1"), d, o.tle_line1);
+    if (const Json* x = r.require("tle_line2")) readString(*x, r.pathOf("tle_line2"), d, o.tle_line2);
+  }
+  if (*kind == OrbitKind::Ephemeris)
+    if (const Json* x = r.require("file")) readString(*x, r.pathOf("file"), d, o.ephemeris_file);
   const std::map<std::string, double*> fields{
       {"altitude_km", &o.altitude_km},         {"inclination_deg", &o.inclination_deg},
       {"raan_deg", &o.raan_deg},               {"arg_latitude_deg", &o.arg_latitude_deg},
@@ -126,7 +146,7 @@ void parseOrbit(const Json* v, OrbitSpec& o, Diagnostics& d) {
   }
   const std::string kind_name = toString(*kind);
   r.finish([&](const std::string& key) {
-    for (const KeyList* keys : {&kCircularKeys, &kKeplerianKeys, &kSunSyncKeys})
+    for (const KeyList* keys : kAllOrbitKeys)
       if (contains(*keys, key)) return "not a key of " + withArticle(kind_name) + " orbit";
     return std::string();
   });
@@ -569,12 +589,14 @@ bool suppressed(const std::string& path, const std::vector<std::string>& prefixe
 ScenarioError::ScenarioError(std::vector<std::string> messages)
     : InputError(joinLines(messages)), messages_(std::move(messages)) {}
 
-Mission parseMission(const std::string& text, const std::string& file_label) {
+Mission parseMission(const std::string& text, const std::string& file_label,
+                     const std::string& base_dir) {
   using namespace mission_detail;
   Mission m;
   Diagnostics parse_diag;
   bool have_document = false;
   parseInto(text, m, parse_diag, have_document);
+  m.orbit.base_dir = base_dir;
   std::vector<std::string> messages;
   std::vector<std::string> prefixes;
   for (const auto& e : parse_diag.entries) {
@@ -610,7 +632,7 @@ Mission loadMission(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw ScenarioError({path + ": error while reading the file"});
-  return parseMission(ss.str(), path);
+  return parseMission(ss.str(), path, mission_detail::folderOf(path));
 }
 
 Mission loadMissionWithRoutes(const std::string& path) {

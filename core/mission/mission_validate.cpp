@@ -10,7 +10,10 @@
 //          [0, 180]. sun_synchronous: altitude_km in [150, 40000] and low enough for a
 //          sun-synchronous inclination to exist (J2 precession = 360 deg per tropical year,
 //          |cos i| <= 1), ltan_h in [0, 24). keplerian: e in [0, 1), perigee altitude
-//          a_km (1 - e) - 6378.137 >= 150 km, inclination_deg in [0, 180].
+//          a_km (1 - e) - 6378.137 >= 150 km, inclination_deg in [0, 180]. tle: both lines
+//          read (core/orbit/tle.hpp: 69 columns, checksums, every field; the message names the
+//          line's pointer and the column) and SGP4 starts from them. ephemeris: `file` given and
+//          readable (relative to the scenario's folder); its content is read by the commands.
 // camera   focal_length_m, image_speed_mm_s, pixel_um > 0; tdi_stages >= 1; arrays non-empty,
 //          each half_length_mm > 0, zones >= 1, x_mm, z_mm finite; mount_quat_cam_from_body
 //          |q| within 1e-6 of 1.
@@ -57,7 +60,10 @@
 
 #include <Eigen/Dense>
 
+#include "core/io/run_files.hpp"
 #include "core/mission/mission_detail.hpp"
+#include "core/orbit/sgp4.hpp"
+#include "core/orbit/tle.hpp"
 #include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_names.hpp"
 #include "core/time/utc_time.hpp"
@@ -189,6 +195,28 @@ void checkOrbit(Checker& c, const OrbitSpec& o) {
                                " km is below " + numberText(kMinAltitude_km) + " km");
       break;
     }
+    case OrbitKind::Tle:
+      try {
+        const Tle tle = parseTle(o.tle_line1, o.tle_line2);
+        const Sgp4Error e = Sgp4(sgp4Elements(tle)).initError();
+        if (e != Sgp4Error::None && e != Sgp4Error::Decayed)
+          c.add(p + "/tle_line2", std::string("SGP4 cannot start from these elements: ") + sgp4ErrorText(e));
+      } catch (const TleError& e) {
+        c.add(p + "/tle_line" + std::to_string(e.line()),
+              "column " + std::to_string(e.column()) + ": " + e.problem());
+      }
+      break;
+    case OrbitKind::Ephemeris:
+      if (o.ephemeris_file.empty()) {
+        c.add(p + "/file", "the ephemeris file is not given");
+        break;
+      }
+      try {
+        checkInputFile(ephemerisPath(o));
+      } catch (const InputError& e) {
+        c.add(p + "/file", std::string("the ephemeris file ") + e.what());
+      }
+      break;
   }
 }
 

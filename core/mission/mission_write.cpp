@@ -5,6 +5,7 @@
 // write is a fixed point.
 #include "core/io/atomic_file.hpp"
 #include "core/mission/json_reader.hpp"
+#include "core/mission/mission_detail.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/mission/mission_names.hpp"
 
@@ -44,6 +45,13 @@ Json orbitJson(const OrbitSpec& o) {
       j["ltan_h"] = o.ltan_h;
       j["arg_latitude_deg"] = o.arg_latitude_deg;
       break;
+    case OrbitKind::Tle:
+      j["tle_line1"] = o.tle_line1;
+      j["tle_line2"] = o.tle_line2;
+      return j;  // SGP4's own perturbations
+    case OrbitKind::Ephemeris:
+      j["file"] = o.ephemeris_file;
+      return j;
   }
   j["perturbations"] = o.j2 ? Json::array({"j2"}) : Json::array();
   return j;
@@ -186,7 +194,10 @@ std::string missionToJson(const Mission& m) {
 }
 
 void saveMission(const Mission& m, const std::string& path) {
-  writeFileAtomic(path, missionToJson(m));
+  if (m.orbit.kind != OrbitKind::Ephemeris) return writeFileAtomic(path, missionToJson(m));
+  Mission there = m;  // a relative ephemeris file keeps naming the same file from the new folder
+  there.orbit = mission_detail::rebasedOrbit(m.orbit, mission_detail::folderOf(path));
+  writeFileAtomic(path, missionToJson(there));
 }
 
 }  // namespace vizir

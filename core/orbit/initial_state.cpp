@@ -54,6 +54,10 @@ StateEci initialStateEci(const OrbitSpec& spec, const MissionClock& clock,
       el.true_anomaly_rad = spec.arg_latitude_deg * kDegToRad;
       break;
     }
+    case OrbitKind::Tle:
+    case OrbitKind::Ephemeris:
+      throw InputError(std::string("orbit: a ") + (spec.kind == OrbitKind::Tle ? "tle" : "ephemeris") +
+                       " orbit has no analytic initial state (makeEphemeris reads it)");
   }
   if (!(el.a_m * (1.0 - el.e) > 0.5 * re))
     throw InputError("orbit: perigee radius is below half the Earth's radius");

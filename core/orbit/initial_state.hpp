@@ -28,7 +28,9 @@ double j2NodalRate_rad_s(double a_m, double e, double i_rad);
 /// Equatorial radius of an ellipsoid kind, m.
 double equatorialRadius_m(EllipsoidKind kind);
 
-/// Throws InputError for out-of-range values (altitude <= -Re, e outside [0, 1), ...).
+/// The analytic kinds only (circular, keplerian, sun_synchronous; tle and ephemeris orbits are
+/// made by makeEphemeris). Throws InputError for out-of-range values (altitude <= -Re, e outside
+/// [0, 1), ...) and for the other kinds.
 StateEci initialStateEci(const OrbitSpec& spec, const MissionClock& clock,
                          EllipsoidKind ellipsoid = EllipsoidKind::Wgs84);
 

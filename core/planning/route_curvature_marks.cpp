@@ -33,6 +33,8 @@ std::optional<double> rangeEstimate_m(const Mission& m, const RouteSpec& spec, c
     case OrbitKind::SunSynchronous: return m.orbit.altitude_km * 1e3 - spec.height_m;
     case OrbitKind::Keplerian:
       return m.orbit.a_km * 1e3 - Ellipsoid::fromKind(m.ellipsoid).a_m() - spec.height_m;
+    case OrbitKind::Tle:
+    case OrbitKind::Ephemeris: return std::nullopt;  // no altitude without the ephemeris
   }
   return std::nullopt;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/earth/sun.hpp"
+#include "core/util/errors.hpp"
 #include "ui/document/route_points.hpp"
 
 namespace vizir::ui {
@@ -106,12 +107,16 @@ void MapModel::updateVisibility() {
   const GuidanceEnvironment& env = *result_->environment;
   const double limit = mission_.spacecraft.max_off_nadir_deg;
   visibility_.route = selRoute_;
-  visibility_.windows =
-      visibilityWindows(env, pts, spec.height_m, limit, result_->span_t0_s, result_->span_t1_s, kGroundTrackStep_s);
-  // The route's span as requested, inside what the environment covers.
-  const double t0 = std::clamp(spec.start_s, result_->span_t0_s, result_->span_t1_s);
-  const double t1 = std::clamp(spec.start_s + spec.duration_s.value_or(60.0), t0, result_->span_t1_s);
-  for (const LatLonDeg& p : pts) visibility_.point_off_nadir_deg.push_back(minOffNadirDeg(env, p, spec.height_m, t0, t1));
+  try {
+    visibility_.windows =
+        visibilityWindows(env, pts, spec.height_m, limit, result_->span_t0_s, result_->span_t1_s, kGroundTrackStep_s);
+    // The route's span as requested, inside what the environment covers.
+    const double t0 = std::clamp(spec.start_s, result_->span_t0_s, result_->span_t1_s);
+    const double t1 = std::clamp(spec.start_s + spec.duration_s.value_or(60.0), t0, result_->span_t1_s);
+    for (const LatLonDeg& p : pts) visibility_.point_off_nadir_deg.push_back(minOffNadirDeg(env, p, spec.height_m, t0, t1));
+  } catch (const InputError&) {  // the orbit stops inside the span (a TLE's decay): nothing shown
+    visibility_ = {};
+  }
 }
 
 const std::optional<RouteCurvatureMarks>& MapModel::curvatureMarks(int route) const {
@@ -143,8 +148,16 @@ std::optional<double> MapModel::drawnRouteStart(const RouteSpec& spec,
       startT0_s_ = result_->span_t0_s;
       startT1_s_ = result_->span_t1_s;
     }
+    // An ephemeris file's orbit exists over its span only.
+    startT0_s_ = std::max(startT0_s_, std::min(result_->span_t0_s, startEnv_->ephemeris().validFrom_s()));
+    startT1_s_ = std::min(startT1_s_, std::max(result_->span_t1_s, startEnv_->ephemeris().validTo_s()));
   }
-  const auto s = bestRouteStart(mission_, spec, points, *startEnv_, startT0_s_, startT1_s_);
+  std::optional<RouteStart> s;
+  try {
+    s = bestRouteStart(mission_, spec, points, *startEnv_, startT0_s_, startT1_s_);
+  } catch (const InputError&) {  // the orbit stops inside the span (a TLE's decay): no start
+    return std::nullopt;
+  }
   if (!s) return std::nullopt;
   const double lo = std::ceil(s->window.t0_s), hi = std::floor(s->window.t1_s - s->duration_s);
   return lo <= hi ? std::clamp(std::round(s->start_s), lo, hi) : std::round(s->start_s);
@@ -152,9 +165,13 @@ std::optional<double> MapModel::drawnRouteStart(const RouteSpec& spec,
 
 double MapModel::snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const {
   if (!result_ || !result_->environment || points.empty()) return t_s;
-  const auto w = visibilityWindows(*result_->environment, points, height_m, mission_.spacecraft.max_off_nadir_deg,
-                                   result_->span_t0_s, result_->span_t1_s, kGroundTrackStep_s);
-  return snapIntoWindows(w, t_s).value_or(t_s);
+  try {
+    const auto w = visibilityWindows(*result_->environment, points, height_m, mission_.spacecraft.max_off_nadir_deg,
+                                     result_->span_t0_s, result_->span_t1_s, kGroundTrackStep_s);
+    return snapIntoWindows(w, t_s).value_or(t_s);
+  } catch (const InputError&) {  // the orbit stops inside the span (a TLE's decay)
+    return t_s;
+  }
 }
 
 }  // namespace vizir::ui

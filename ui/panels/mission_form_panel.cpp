@@ -12,6 +12,7 @@
 #include "core/mission/mission_json.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/document/replace_mission_command.hpp"
+#include "ui/panels/orbit_source_form.hpp"
 #include "ui/util/field_problems.hpp"
 
 namespace vizir::ui {
@@ -90,6 +91,11 @@ MissionFormPanel::MissionFormPanel(MissionDocument* doc, QWidget* parent)
   for (const auto& [section, specs] : sections()) {
     auto* box = new QGroupBox(tr(sectionTitle(QString::fromLatin1(section))), inner);
     auto* form = new QFormLayout(box);
+    const bool orbit = QString::fromLatin1(section) == QLatin1String("/orbit");
+    if (orbit) {  // the kind, and a TLE's lines or an ephemeris file: orbit_source_form.hpp
+      orbit_source_ = new OrbitSourceForm(doc_, box);
+      form->addRow(orbit_source_);
+    }
     for (const Spec& s : specs) {
       Field f{QString::fromLatin1(s.path), s.get, s.set, new QDoubleSpinBox(box)};
       f.box->setObjectName(f.path);
@@ -99,6 +105,14 @@ MissionFormPanel::MissionFormPanel(MissionDocument* doc, QWidget* parent)
       f.box->setKeyboardTracking(false);
       form->addRow(tr(s.label), f.box);
       fields_.push_back(f);
+    }
+    if (orbit) {  // the number fields are the analytic kinds'
+      auto show = [this, form](bool analytic) {
+        for (const Field& f : fields_)
+          if (f.path.startsWith(QLatin1String("/orbit/"))) form->setRowVisible(f.box, analytic);
+      };
+      connect(orbit_source_, &OrbitSourceForm::analyticChanged, this, show);
+      show(doc_->mission().orbit.kind != OrbitKind::Tle && doc_->mission().orbit.kind != OrbitKind::Ephemeris);
     }
     if (QString::fromLatin1(section) == QLatin1String("/camera")) {
       arrays_ = new QTableWidget(0, 3, box);

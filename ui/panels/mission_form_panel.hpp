@@ -1,4 +1,5 @@
-// Editable forms for the mission's orbit, spacecraft, camera with its detector arrays, and
+// Editable forms for the mission's orbit (its kind; the numbers of the analytic kinds, or a TLE's
+// lines or an ephemeris file: orbit_source_form.hpp), spacecraft, camera with its detector arrays, and
 // controller, units on every field. Each change is one undoable command (ReplaceMissionCommand
 // named after the field); the validator's messages for each section (the same text as
 // `vizir-cli check`) are shown under it. Values outside the rules are accepted and flagged, so
@@ -18,6 +19,7 @@ class QTableWidget;
 namespace vizir::ui {
 
 class MissionDocument;
+class OrbitSourceForm;
 
 class MissionFormPanel : public QWidget {
   Q_OBJECT
@@ -30,6 +32,8 @@ class MissionFormPanel : public QWidget {
   QTableWidget* arraysTable() const { return arrays_; }
   /// The problems label of a section ("/orbit", "/spacecraft", "/camera", "/controller").
   QLabel* problems(const QString& section) const;
+  /// The orbit's kind, TLE lines and ephemeris file (orbit_source_form.hpp).
+  OrbitSourceForm* orbitSource() const { return orbit_source_; }
 
  private:
   struct Field {
@@ -46,6 +50,7 @@ class MissionFormPanel : public QWidget {
   std::vector<Field> fields_;
   std::vector<std::pair<QString, QLabel*>> problems_;
   QTableWidget* arrays_ = nullptr;
+  OrbitSourceForm* orbit_source_ = nullptr;
   bool filling_ = false;
 };
 

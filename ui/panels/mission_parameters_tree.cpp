@@ -75,8 +75,18 @@ void MissionParametersTree::fill(const Mission& m) {
       row(orb, tr("LTAN"), withUnit(o.ltan_h, "h"));
       row(orb, tr("Argument of latitude"), withUnit(o.arg_latitude_deg, "deg"));
       break;
+    case OrbitKind::Tle:
+      row(orb, tr("TLE line 1"), QString::fromStdString(o.tle_line1));
+      row(orb, tr("TLE line 2"), QString::fromStdString(o.tle_line2));
+      break;
+    case OrbitKind::Ephemeris:
+      row(orb, tr("Ephemeris file"), QString::fromStdString(o.ephemeris_file));
+      break;
   }
-  row(orb, tr("Perturbations"), o.j2 ? QStringLiteral("J2") : tr("none (two-body)"));
+  if (o.kind == OrbitKind::Tle)
+    row(orb, tr("Perturbations"), tr("SGP4/SDP4 (drag, zonal harmonics, Sun and Moon)"));
+  else if (o.kind != OrbitKind::Ephemeris)
+    row(orb, tr("Perturbations"), o.j2 ? QStringLiteral("J2") : tr("none (two-body)"));
 
   const CameraSpec& c = m.camera;
   auto* cam = section(this, tr("Camera"));

@@ -1,5 +1,7 @@
 #include "ui/render/scene_builder.hpp"
 
+#include "core/util/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -204,8 +206,17 @@ SceneState SceneBuilder::base(double t_s, const SpacecraftSample& sc) const {
   s.routes = routes_;
   const int n = std::max(8, options_.orbit_samples);
   s.ground_track.colour = {1.0f, 0.55f, 0.1f};
-  for (int i = 0; i <= n; ++i) {
-    const SpacecraftSample o = env_->at(t_s + period_s_ * (double(i) / n - 0.5));
+  // One period centred on t_s, within the ephemeris's span (an ephemeris file covers its own).
+  const Ephemeris& eph = env_->ephemeris();
+  const double a = std::max(t_s - period_s_ / 2, eph.validFrom_s());
+  const double b = std::min(t_s + period_s_ / 2, eph.validTo_s());
+  for (int i = 0; i <= n && a < b; ++i) {
+    SpacecraftSample o;
+    try {
+      o = env_->at(a + (b - a) * double(i) / n);
+    } catch (const InputError&) {  // a TLE that SGP4 cannot propagate there (decay)
+      continue;
+    }
     s.orbit_eci_m.push_back(o.eci.r_m);
     const Geodetic sub = env_->ellipsoid().toGeodetic(o.ecef.r_m);
     s.ground_track.points_ecef_m.push_back(lifted(

@@ -1,5 +1,7 @@
 #include "ui/util/mission_names.hpp"
 
+#include "core/mission/mission_names.hpp"
+
 namespace vizir::ui {
 
 QString ellipsoidName(EllipsoidKind k) {
@@ -10,14 +12,7 @@ QString ellipsoidName(EllipsoidKind k) {
   return QStringLiteral("?");
 }
 
-QString orbitKindName(OrbitKind k) {
-  switch (k) {
-    case OrbitKind::Circular: return QStringLiteral("circular");
-    case OrbitKind::Keplerian: return QStringLiteral("keplerian");
-    case OrbitKind::SunSynchronous: return QStringLiteral("sun_synchronous");
-  }
-  return QStringLiteral("?");
-}
+QString orbitKindName(OrbitKind k) { return QString::fromLatin1(toString(k)); }
 
 QString routeKindName(RouteKind k) {
   switch (k) {

@@ -165,6 +165,12 @@ std::shared_ptr<const ComputeResult> computeMission(const Mission& mission,
   try {
     out->environment =
         std::make_shared<GuidanceEnvironment>(mission, out->span_t0_s, out->span_t1_s);
+    // An ephemeris file covers its own span only: the ground track and the map's searches stay in it.
+    const Ephemeris& eph = out->environment->ephemeris();
+    if (eph.validFrom_s() < out->span_t1_s && eph.validTo_s() > out->span_t0_s) {
+      out->span_t0_s = std::max(out->span_t0_s, eph.validFrom_s());
+      out->span_t1_s = std::min(out->span_t1_s, eph.validTo_s());
+    }
     out->ground_track = groundTrack(*out->environment, out->span_t0_s, out->span_t1_s);
   } catch (const std::exception& e) {
     out->errors.push_back(std::string("ground track: ") + e.what());

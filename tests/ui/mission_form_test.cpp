@@ -2,7 +2,10 @@
 // and flagged under its section with the validator's (vizir-cli check) message, the arrays table
 // edits the camera's arrays, and undo brings the form back.
 #include <QDoubleSpinBox>
+#include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -11,6 +14,8 @@
 #include "tests/ui/ui_test_support.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/panels/mission_form_panel.hpp"
+#include "ui/panels/orbit_source_form.hpp"
+#include "ui/util/field_problems.hpp"
 
 using namespace vizir;
 using namespace vizir::ui;
@@ -56,6 +61,51 @@ class MissionFormTest : public QObject {
     QCOMPARE(doc.mission().camera.arrays[1].half_length_mm, 36.9);
     doc.undoStack()->undo();
     QCOMPARE(doc.mission().camera.arrays[1].x_mm, 36.0);
+  }
+
+  void orbitKindsTleAndEphemeris() {
+    MissionDocument doc;
+    doc.open(QStringLiteral(VIZIR_SOURCE_DIR "/resources/missions/sentinel2a_tle.json"));
+    MissionFormPanel panel(&doc);
+    OrbitSourceForm* src = panel.orbitSource();
+    QVERIFY(src);
+    QCOMPARE(src->kindBox()->currentText(), QStringLiteral("tle"));
+    QLineEdit* l1 = src->textField(QStringLiteral("/orbit/tle_line1"));
+    QVERIFY(l1 && !isMarked(l1));
+    QCOMPARE(l1->text().toStdString(), doc.mission().orbit.tle_line1);
+    // A wrong checksum is flagged as it is typed, with check's pointer and column.
+    const QString good = l1->text();
+    QString bad = good;
+    bad[68] = QChar('0');
+    l1->selectAll();
+    QTest::keyClicks(l1, bad);
+    QVERIFY(isMarked(l1));
+    QVERIFY2(l1->toolTip().contains(QStringLiteral("/orbit/tle_line1: column 69: checksum 0")),
+             qPrintable(l1->toolTip()));
+    QCOMPARE(doc.undoStack()->count(), 0);  // not committed yet
+    QTest::keyClick(l1, Qt::Key_Return);
+    QCOMPARE(QString::fromStdString(doc.mission().orbit.tle_line1), bad);
+    QVERIFY(panel.problems(QStringLiteral("/orbit"))->text().contains(QStringLiteral("column 69")));
+    doc.undoStack()->undo();
+    QCOMPARE(l1->text(), good);
+    QVERIFY(!isMarked(l1));
+
+    // Ephemeris: the file field is flagged until it names a readable file.
+    src->kindBox()->setCurrentIndex(src->kindBox()->findText(QStringLiteral("ephemeris")));
+    QCOMPARE(doc.mission().orbit.kind, OrbitKind::Ephemeris);
+    QLineEdit* file = src->textField(QStringLiteral("/orbit/file"));
+    QVERIFY(isMarked(file));
+    QVERIFY2(file->toolTip().contains(QStringLiteral("the ephemeris file is not given")), qPrintable(file->toolTip()));
+    QVERIFY(src->browseButton());
+    file->setFocus();
+    QTest::keyClicks(file, QStringLiteral("demo.json"));  // beside the mission file: readable
+    QTest::keyClick(file, Qt::Key_Return);
+    QCOMPARE(doc.mission().orbit.ephemeris_file, std::string("demo.json"));
+    QVERIFY(!isMarked(file));
+    QCOMPARE(panel.field(QStringLiteral("/orbit/altitude_km"))->isVisibleTo(&panel), false);
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    QCOMPARE(doc.mission().orbit.kind, OrbitKind::Tle);
   }
 };
 

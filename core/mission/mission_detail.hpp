@@ -32,4 +32,11 @@ using TargetPointer = std::function<std::string(size_t index, const char* field)
 void validateTargets(const std::vector<TargetSpec>& targets, const TargetPointer& where,
                      Diagnostics& d);
 
+/// The folder of a scenario file ("." for a bare name): base_dir of what it names.
+std::string folderOf(const std::string& scenario_path);
+
+/// `o` as a scenario in `folder` names it: base_dir = folder, a relative ephemeris_file
+/// re-expressed relative to it (so that saving elsewhere keeps pointing at the same file).
+OrbitSpec rebasedOrbit(const OrbitSpec& o, const std::string& folder);
+
 }  // namespace vizir::mission_detail

@@ -4,5 +4,9 @@ file(GLOB VIZIR_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 add_library(vizir_render STATIC ${VIZIR_RENDER_SOURCES})
 target_include_directories(vizir_render PUBLIC ${PROJECT_SOURCE_DIR})
+# OSMesa directly for the benchmark's plain-OpenGL baseline (osmesa_earth_baseline.hpp).
+if(NOT TARGET PkgConfig::OSMESA)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
 target_link_libraries(vizir_render PUBLIC vizir_core Qt6::Gui Qt6::OpenGL Qt6::3DCore
-                      Qt6::3DRender Qt6::3DExtras)
+                      Qt6::3DRender Qt6::3DExtras PRIVATE PkgConfig::OSMESA)

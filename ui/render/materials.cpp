@@ -120,6 +120,9 @@ void main() {
 
 }  // namespace
 
+const char* earthVertexShader() { return kEarthVs; }
+const char* earthFragmentShader() { return kEarthFs; }
+
 EarthMaterial makeEarthMaterial(const QString& day_path, const QString& night_path,
                                 Qt3DCore::QNode* parent) {
   EarthMaterial m;

@@ -17,6 +17,12 @@ struct EarthMaterial {
   Qt3DRender::QAbstractTexture *day = nullptr, *night = nullptr;  ///< loaded asynchronously
 };
 
+/// The Earth's shaders (GLSL 330 core; attribute vertexPosition on Qt's Y-up unit sphere, uniforms
+/// modelViewProjection, dayTexture, nightTexture, sunEcef): the scene's, and the plain-OpenGL
+/// baseline's (osmesa_earth_baseline.hpp).
+const char* earthVertexShader();
+const char* earthFragmentShader();
+
 /// `day_path`, `night_path`: equirectangular images, longitude -180 at the left edge.
 EarthMaterial makeEarthMaterial(const QString& day_path, const QString& night_path,
                                 Qt3DCore::QNode* parent);

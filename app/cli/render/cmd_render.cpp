@@ -3,6 +3,7 @@
 #include <QImageWriter>
 #include <QThreadPool>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -23,6 +24,8 @@
 #include "core/mission/mission_json.hpp"
 #include "core/util/errors.hpp"
 #include "ui/render/overlay.hpp"
+#include "ui/render/osmesa_earth_baseline.hpp"
+#include "ui/render/scene3d.hpp"
 #include "ui/render/scene_builder.hpp"
 #include "ui/render/scene_renderer.hpp"
 #include "ui/render/view_spec.hpp"
@@ -144,12 +147,23 @@ int runRender(const std::vector<std::string>& argv) {
   for (auto& f : inflight) f.waitForFinished();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   endProgress();
-  if (args.has("bench"))
+  if (args.has("bench")) {
+    const int n = std::max(1, k_end - k_begin);
+    const double render_ms = 1e3 * render_s / n;
     std::printf("render: %d frames %dx%d in %.2f s: %.1f frames/s including PNG "
                 "(rendering %.1f ms/frame; %s)\n",
-                k_end - k_begin, size.width(), size.height(), wall, (k_end - k_begin) / wall,
-                1e3 * render_s / std::max(1, k_end - k_begin),
+                k_end - k_begin, size.width(), size.height(), wall, (k_end - k_begin) / wall, render_ms,
                 renderer.glDescription().toStdString().c_str());
+    // The baseline in the same run: the scene's Earth alone by plain OpenGL on OSMesa.
+    const render::SceneTextures textures;
+    const auto base = render::osmesaEarthBaseline(size, std::clamp(n, 10, 100), QImage(textures.day),
+                                                  QImage(textures.night));
+    std::printf("baseline: the same Earth (sphere, textures, day/night shader) by plain OpenGL on OSMesa "
+                "at %dx%d: %.1f ms/frame (%s)\n"
+                "ratio: scene rendering / baseline = %.2f; PNG overlap: %.0f %% of the rendering-only rate\n",
+                size.width(), size.height(), base.frame_ms, base.gl.c_str(), render_ms / base.frame_ms,
+                100.0 * ((k_end - k_begin) / wall) / (1e3 / render_ms));
+  }
   if (video) {
     const std::string tmp = *video + ".tmp.mp4";
     const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(fps) +

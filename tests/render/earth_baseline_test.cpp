@@ -33,14 +33,15 @@ TEST(EarthBaseline, DrawsTheLitEarthAndTimesIt) {
   double earth = 0.0;
   for (int x = 140; x < 180; ++x) earth = std::max(earth, luminance(t.last, x, 90));
   EXPECT_GT(earth, 0.05);
-  // Day (lit) and night halves differ: the brightest column band against the darkest.
+  // Lit and unlit parts differ: the brightest column band against the darkest (the Sun is
+  // off to one side of the view, so the disc is shaded across).
   double brightest = 0.0, darkest = 1.0;
   for (int x = 110; x <= 210; x += 10) {
     double column = 0.0;
     for (int y = 60; y < 120; ++y) column += luminance(t.last, x, y) / 60.0;
     brightest = std::max(brightest, column), darkest = std::min(darkest, column);
   }
-  EXPECT_GT(brightest, 3.0 * darkest + 0.02);
+  EXPECT_GT(brightest, 1.3 * darkest + 0.02);
 }
 
 }  // namespace

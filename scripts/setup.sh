@@ -39,7 +39,7 @@ fi
 
 # CesiumJS for the CZML test (tests/cesium, from the npm registry; needs Node.js >= 20): installed
 # when npm is there, else that one test says it is skipped.
-if command -v npm >/dev/null && node -e 'process.exit(+process.versions.node.split(".")[0] < 20)' 2>/dev/null; then
+if command -v npm >/dev/null && node -e 'process.exit(Number(process.versions.node.split(".")[0]) >= 20 ? 0 : 1)' 2>/dev/null; then
   if [ ! -d tests/cesium/node_modules/cesium ] || [ tests/cesium/package-lock.json -nt tests/cesium/node_modules ]; then
     npm ci --prefix tests/cesium --no-audit --no-fund --loglevel=error >/dev/null || echo "setup.sh: npm ci in tests/cesium failed: the CesiumJS test will be skipped" >&2
   fi

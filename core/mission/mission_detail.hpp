@@ -32,6 +32,10 @@ using TargetPointer = std::function<std::string(size_t index, const char* field)
 void validateTargets(const std::vector<TargetSpec>& targets, const TargetPointer& where,
                      Diagnostics& d);
 
+/// The whole text of an input file (scenario, GeoJSON); ScenarioError naming the file when it is
+/// missing, a directory, or unreadable.
+std::string readInputText(const std::string& path);
+
 /// The folder of a scenario file ("." for a bare name): base_dir of what it names.
 std::string folderOf(const std::string& scenario_path);
 

@@ -673,7 +673,7 @@ Mission parseMission(const std::string& text, const std::string& file_label,
   return m;
 }
 
-Mission loadMission(const std::string& path) {
+std::string mission_detail::readInputText(const std::string& path) {
   try {
     checkInputFile(path);  // a directory is said to be one, not "the file is empty"
   } catch (const InputError& e) {
@@ -684,7 +684,11 @@ Mission loadMission(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw ScenarioError({path + ": error while reading the file"});
-  return parseMission(ss.str(), path, mission_detail::folderOf(path));
+  return ss.str();
+}
+
+Mission loadMission(const std::string& path) {
+  return parseMission(mission_detail::readInputText(path), path, mission_detail::folderOf(path));
 }
 
 Mission loadMissionWithRoutes(const std::string& path) {

@@ -1,11 +1,5 @@
 #include "core/mission/targets_geojson.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
-#include "core/io/run_files.hpp"
 #include "core/mission/mission_detail.hpp"
 #include "core/mission/mission_json.hpp"
 
@@ -168,17 +162,7 @@ std::vector<TargetSpec> parseTargetsGeoJson(const std::string& text, const std::
 }
 
 std::vector<TargetSpec> loadTargetsGeoJson(const std::string& path) {
-  try {
-    checkInputFile(path);
-  } catch (const InputError& e) {
-    throw ScenarioError({e.what()});
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError({path + ": cannot read the file: " + std::strerror(errno)});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ScenarioError({path + ": error while reading the file"});
-  return parseTargetsGeoJson(ss.str(), path);
+  return parseTargetsGeoJson(mission_detail::readInputText(path), path);
 }
 
 }  // namespace vizir

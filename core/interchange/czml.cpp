@@ -30,10 +30,6 @@ std::string interval(const MissionScene& s, double t0_s, double t1_s) {
   return sceneUtc(s, t0_s) + "/" + sceneUtc(s, t1_s);
 }
 
-std::string routeLabel(int index, const std::string& name) {
-  return name.empty() ? "Route " + std::to_string(index) : name;
-}
-
 }  // namespace
 
 std::string czmlDocument(const MissionScene& s) {
@@ -97,7 +93,7 @@ std::string czmlDocument(const MissionScene& s) {
     std::snprintf(description, sizeof description, "/routes/%d, %.1f s, worst smear %.3g px (%s)",
                   r.route_index, r.t1_s - r.t0_s, r.max_smear_px, verdict.c_str());
     doc.push_back({{"id", id},
-                   {"name", routeLabel(r.route_index, r.name)},
+                   {"name", r.label()},
                    {"description", description},
                    {"polyline",
                     {{"positions", {{"cartographicDegrees", degrees(r.trace, 0.0)}}},
@@ -113,7 +109,7 @@ std::string czmlDocument(const MissionScene& s) {
       std::snprintf(text, sizeof text, "array %d, %.1f-%.1f s: worst smear %.3g px (%s)", c.array, c.t0_s,
                     c.t1_s, c.max_smear_px, std::isnan(c.max_smear_px) ? "a sight misses" : verdictName(c.verdict));
       doc.push_back({{"id", id + "_swath_" + std::to_string(k)},
-                     {"name", routeLabel(r.route_index, r.name) + " swath"},
+                     {"name", r.label() + " swath"},
                      {"parent", id},
                      {"description", text},
                      {"availability", interval(s, c.t0_s, s.t1_s)},

@@ -39,8 +39,8 @@ std::string timeSpan(const MissionScene& s, double t0_s, double t1_s) {
   return "<TimeSpan><begin>" + sceneUtc(s, t0_s) + "</begin><end>" + sceneUtc(s, t1_s) + "</end></TimeSpan>";
 }
 
-const char* styleOf(SmearVerdict v, double px) {
-  if (std::isnan(px)) return "#swath_fail";
+// A chunk whose sight missed the Earth already has the Fail verdict (scene_export).
+const char* styleOf(SmearVerdict v) {
   switch (v) {
     case SmearVerdict::Pass: return "#swath_pass";
     case SmearVerdict::Marginal: return "#swath_marginal";
@@ -90,7 +90,7 @@ std::string kmlDocument(const MissionScene& s) {
 
   k << "<Folder><name>Routes</name>\n";
   for (const RouteScene& r : s.routes) {
-    const std::string label = r.name.empty() ? "Route " + std::to_string(r.route_index) : r.name;
+    const std::string label = r.label();
     std::snprintf(buf, sizeof buf, "/routes/%d, %.1f s, worst smear %.3g px", r.route_index, r.t1_s - r.t0_s,
                   r.max_smear_px);
     k << "<Folder><name>" << escaped(label) << "</name><description>" << buf << "</description>\n"
@@ -103,7 +103,7 @@ std::string kmlDocument(const MissionScene& s) {
       std::snprintf(buf, sizeof buf, "array %d, %.1f-%.1f s: worst smear %.3g px", c.array, c.t0_s, c.t1_s,
                     c.max_smear_px);
       k << "<Placemark><name>swath</name><description>" << buf << "</description><styleUrl>"
-        << styleOf(c.verdict, c.max_smear_px) << "</styleUrl>" << timeSpan(s, c.t0_s, s.t1_s)
+        << styleOf(c.verdict) << "</styleUrl>" << timeSpan(s, c.t0_s, s.t1_s)
         << "<Polygon><tessellate>1</tessellate><outerBoundaryIs><LinearRing><coordinates>" << coordinates(ring)
         << "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
     }

@@ -1,5 +1,6 @@
 #include "core/interchange/scene_export.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -97,7 +98,9 @@ MissionScene gatherMissionScene(const Mission& mission, const MissionPlan& compu
       slew.t0_s = r.t0_s, slew.t1_s = r.t1_s;
       if (k > 0) slew.from_route = stretches[k - 1].route_index;
       if (k + 1 < stretches.size()) slew.to_route = stretches[k + 1].route_index;
-      slew.sub_satellite = groundTrack(env, r.t0_s, r.t1_s, std::min(kGroundTrackStep_s, std::max(1.0, (r.t1_s - r.t0_s) / 4)));
+      // At least four points on a short slew, the ground track's step on a long one.
+      const double step_s = std::clamp((r.t1_s - r.t0_s) / 4.0, 1.0, kGroundTrackStep_s);
+      slew.sub_satellite = groundTrack(env, r.t0_s, r.t1_s, step_s);
       scene.slews.push_back(std::move(slew));
       continue;
     }

@@ -44,6 +44,8 @@ struct RouteScene {
   std::vector<GeoTimePoint> trace;  ///< the boresight's ground points (route stretches only)
   std::vector<SwathChunk> swath;
   double max_smear_px = 0.0;
+  /// The name shown for it: its own, else "Route N".
+  std::string label() const { return name.empty() ? "Route " + std::to_string(route_index) : name; }
 };
 
 struct SlewScene {

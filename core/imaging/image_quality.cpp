@@ -12,6 +12,11 @@ SmearVerdict smearVerdict(double smear_px) {
   return SmearVerdict::Fail;
 }
 
+double worseSmear_px(double a_px, double b_px) {
+  if (std::isnan(a_px) || std::isnan(b_px)) return std::numeric_limits<double>::quiet_NaN();
+  return std::max(a_px, b_px);
+}
+
 const char* verdictName(SmearVerdict v) {
   switch (v) {
     case SmearVerdict::Pass: return "pass";

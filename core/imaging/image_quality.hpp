@@ -26,7 +26,10 @@ enum class SmearVerdict { Pass, Marginal, Fail };
 constexpr double kSmearPass_px = 0.3;
 constexpr double kSmearLimit_px = 0.5;
 
+/// Pass up to kSmearPass_px, Marginal up to kSmearLimit_px, else Fail (NaN, a missed sight, too).
 SmearVerdict smearVerdict(double smear_px);
+/// The worse of two smears, NaN (a sight off the Earth) worst of all.
+double worseSmear_px(double a_px, double b_px);
 const char* verdictName(SmearVerdict v);
 
 struct ZoneQuality {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "core/earth/constants.hpp"
 #include "core/io/csv_writer.hpp"
@@ -45,11 +44,10 @@ std::vector<SwathChunk> swathChunks(const GuidancePlan& plan, const RouteGuidanc
         c.left.push_back(e.left[k]);
         c.right.push_back(e.right[k]);
         const double px = plan.sample(stretch, e.left[k].t_s).smear_max_px;
-        c.max_smear_px = std::isnan(px) || std::isnan(c.max_smear_px) ? std::numeric_limits<double>::quiet_NaN()
-                                                                      : std::max(c.max_smear_px, px);
+        c.max_smear_px = worseSmear_px(c.max_smear_px, px);
       }
       c.t1_s = c.left.back().t_s;
-      c.verdict = std::isnan(c.max_smear_px) ? SmearVerdict::Fail : smearVerdict(c.max_smear_px);
+      c.verdict = smearVerdict(c.max_smear_px);
       out.push_back(std::move(c));
       i = j - 1;
     }
@@ -118,7 +116,7 @@ MissionScene gatherMissionScene(const Mission& mission, const MissionPlan& compu
     const RouteGround ground = routeGround(plan, r, options.trace_step_s);
     rs.trace.insert(rs.trace.end(), ground.trace.begin(), ground.trace.end());
     for (SwathChunk& c : swathChunks(plan, r, ground, options.swath_chunk_s)) {
-      rs.max_smear_px = std::isnan(c.max_smear_px) ? c.max_smear_px : std::max(rs.max_smear_px, c.max_smear_px);
+      rs.max_smear_px = worseSmear_px(rs.max_smear_px, c.max_smear_px);
       rs.swath.push_back(std::move(c));
     }
   }

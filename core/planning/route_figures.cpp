@@ -10,16 +10,6 @@
 #include "core/mission/mission_names.hpp"
 
 namespace vizir {
-namespace {
-
-// max that keeps a NaN (a sight off the Earth is the worst there is).
-double worse(double a, double b) {
-  if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<double>::quiet_NaN();
-  return std::max(a, b);
-}
-
-}  // namespace
-
 std::vector<RouteFigures> routeFigures(const Mission& mission, const MissionPlan& computed, double step_s) {
   std::vector<RouteFigures> out;
   for (const PlannedRoute& pr : computed.routes) {
@@ -51,12 +41,12 @@ std::vector<RouteFigures> routeFigures(const Mission& mission, const MissionPlan
         const GuidanceSample s = plan.sample(stretch, t);
         f.off_nadir_min_deg = std::min(f.off_nadir_min_deg, s.off_nadir_rad * kRadToDeg);
         f.off_nadir_max_deg = std::max(f.off_nadir_max_deg, s.off_nadir_rad * kRadToDeg);
-        f.guidance_smear_px = worse(f.guidance_smear_px, s.smear_max_px);
+        f.guidance_smear_px = worseSmear_px(f.guidance_smear_px, s.smear_max_px);
       }
       if (k < computed.simulation.size()) {
         const RouteSimulation& sim = computed.simulation[k];
         const double att = sim.figures.max_attitude_error_rad * kRadToDeg * 3600.0;
-        f.sim_smear_px = f.simulated ? worse(f.sim_smear_px, sim.figures.max_smear_px) : sim.figures.max_smear_px;
+        f.sim_smear_px = f.simulated ? worseSmear_px(f.sim_smear_px, sim.figures.max_smear_px) : sim.figures.max_smear_px;
         f.simulated = true;
         f.max_attitude_error_arcsec = std::max(f.max_attitude_error_arcsec, att);
         f.max_rate_error_deg_s = std::max(f.max_rate_error_deg_s, sim.figures.max_rate_error_rad_s * kRadToDeg);
@@ -69,7 +59,7 @@ std::vector<RouteFigures> routeFigures(const Mission& mission, const MissionPlan
     f.bound_attitude_error_arcsec = bound_att;
     f.bound_rate_error_deg_s = bound_rate;
     const double judged = f.simulated ? f.sim_smear_px : f.guidance_smear_px;
-    f.verdict = std::isnan(judged) ? "fail" : verdictName(smearVerdict(judged));
+    f.verdict = verdictName(smearVerdict(judged));
     out.push_back(std::move(f));
   }
   return out;

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <GeographicLib/Geocentric.hpp>
 
-#include "core/mission/mission.hpp"
+#include "core/earth/geodetic_types.hpp"
 
 namespace vizir {
 

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 
 #include "core/earth/ellipsoid.hpp"
+#include "core/earth/geodetic_types.hpp"
 #include "core/guidance/guidance_environment.hpp"
-#include "core/mission/mission.hpp"
 
 namespace vizir {
 

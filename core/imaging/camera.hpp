@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/imaging/image_motion.hpp"
-#include "core/mission/mission.hpp"
+#include "core/imaging/camera_spec.hpp"
 
 namespace vizir {
 

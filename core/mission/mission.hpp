@@ -1,7 +1,9 @@
 // The mission: plain data mirroring the scenario file of spec/interfaces.md, key for key.
 // Units are those of the file and are carried in every name (`altitude_km`, `roll_deg`);
 // physics code converts to SI radians/metres where it reads these fields. Keeping the file's
-// units here makes load -> save -> load exact (no deg->rad->deg rounding).
+// units here makes load -> save -> load exact (no deg->rad->deg rounding). The parts that geometry
+// reads (the geodetic vocabulary, the orbit, the camera) are defined beside that geometry and
+// composed here, so that the lower layers of core never include the scenario.
 #pragma once
 
 #include <array>
@@ -9,60 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "core/earth/geodetic_types.hpp"
+#include "core/imaging/camera_spec.hpp"
+#include "core/orbit/orbit_spec.hpp"
+
 namespace vizir {
 
 using Vec3d = std::array<double, 3>;
 using Mat3d = std::array<std::array<double, 3>, 3>;
-
-/// Geodetic point, latitude then longitude (GeographicLib order), degrees.
-struct LatLonDeg {
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-};
-
-enum class EllipsoidKind { Wgs84, Krasovsky };
-
-enum class OrbitKind { Circular, Keplerian, SunSynchronous };
-
-/// Orbit at the scenario epoch. Angles are referred to ECI (GCRF): `raan_deg` is the right
-/// ascension of the ascending node, not its Greenwich longitude.
-struct OrbitSpec {
-  OrbitKind kind = OrbitKind::Circular;
-  // circular and sun_synchronous
-  double altitude_km = 600.0;
-  double arg_latitude_deg = 0.0;
-  // circular and keplerian
-  double inclination_deg = 97.8;
-  double raan_deg = 0.0;
-  // keplerian
-  double a_km = 6978.137;
-  double e = 0.0;
-  double arg_perigee_deg = 0.0;
-  double true_anomaly_deg = 0.0;
-  // sun_synchronous: local time of the ascending node, hours
-  double ltan_h = 10.5;
-  // "perturbations": ["j2"] (default) or [] for two-body
-  bool j2 = true;
-};
-
-/// A working part of a detector array in the focal plane (002 §1.3): centre (x, z), half-length
-/// along z (the array's rows run across the image motion), optional compensation zones (002 §4.2).
-struct DetectorArraySpec {
-  double x_mm = 0.0;
-  double z_mm = 0.0;
-  double half_length_mm = 72.9;
-  int zones = 1;
-  std::string name;
-};
-
-struct CameraSpec {
-  double focal_length_m = 6.0;
-  double image_speed_mm_s = 50.0;  ///< required longitudinal image speed V*, a magnitude
-  double pixel_um = 9.0;
-  int tdi_stages = 128;
-  std::vector<DetectorArraySpec> arrays{DetectorArraySpec{}};
-  std::array<double, 4> mount_quat_cam_from_body{1.0, 0.0, 0.0, 0.0};  ///< (w, x, y, z)
-};
 
 struct WheelsSpec {
   std::vector<Vec3d> axes_body;  ///< unit spin axes in body axes
@@ -116,10 +72,6 @@ struct SimulationSpec {
 };
 
 enum class RouteKind { Track, Orthodromic, Curve, Area, Stereo };
-
-/// The "up" of a track route's orbital frame: the geocentric radius (002 §2.1, the default) or
-/// the ellipsoid normal (geodetic nadir, as Orekit's NadirPointing).
-enum class VerticalKind { Geocentric, Geodetic };
 
 /// Guidance laws (interfaces.md): track routes take zero_pitch, alignment (default), optimal;
 /// path-following routes take route_following (default) or optimal.

@@ -12,8 +12,9 @@
 // acts about the true pole (CIP), tilted ~0.1-0.2 deg from GCRF Z in the 2020s.
 #pragma once
 
+#include "core/earth/geodetic_types.hpp"
 #include "core/frames/state.hpp"
-#include "core/mission/mission.hpp"
+#include "core/orbit/orbit_spec.hpp"
 #include "core/time/time_scales.hpp"
 
 namespace vizir {

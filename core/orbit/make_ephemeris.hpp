@@ -4,8 +4,9 @@
 
 #include <memory>
 
-#include "core/mission/mission.hpp"
+#include "core/earth/geodetic_types.hpp"
 #include "core/orbit/ephemeris.hpp"
+#include "core/orbit/orbit_spec.hpp"
 #include "core/time/time_scales.hpp"
 
 namespace vizir {

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/earth/ellipsoid.hpp"
-#include "core/mission/mission.hpp"
+#include "core/earth/geodetic_types.hpp"
 #include "core/route/quintic_spline.hpp"
 #include "core/route/route_curve.hpp"
 

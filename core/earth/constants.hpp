@@ -1,12 +1,14 @@
-// Earth and orbit constants, SI, units in the names.
+// Earth and orbit constants, SI, units in the names. The time constants (kSecondsPerDay, kJ2000Jd,
+// kTtMinusTai_s) are core/time's, included here for the code that uses both.
 #pragma once
+
+#include "core/time/time_constants.hpp"
 
 namespace vizir {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kRadToDeg = 180.0 / kPi;
-constexpr double kSecondsPerDay = 86400.0;
 
 /// Earth's gravitational parameter, m^3/s^2 (WGS-84 / EGM96 value, brief of the orbit branch).
 constexpr double kEarthMu_m3_s2 = 3.986004418e14;
@@ -20,10 +22,5 @@ constexpr double kEarthRate_rad_s = 7.2921158553e-5;
 /// Mean rate of the Sun in right ascension: 2 pi per tropical year (365.2421897 d), rad/s.
 /// The nodal rate a sun-synchronous orbit must have.
 constexpr double kSunSynchronousNodeRate_rad_s = 1.990968719e-7;
-
-/// TT - TAI, s (IAU definition).
-constexpr double kTtMinusTai_s = 32.184;
-/// ERFA's preferred first part of a two-part Julian date (interfaces.md).
-constexpr double kJ2000Jd = 2451545.0;
 
 }  // namespace vizir

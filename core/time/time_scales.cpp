@@ -4,7 +4,7 @@
 #include <erfa.h>
 #include <string>
 
-#include "core/earth/constants.hpp"
+#include "core/time/time_constants.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {

@@ -78,4 +78,10 @@ double curvatureLimit_1_m(double f, double w_max, double rho, double v) {
   return f * 3.0 * std::sqrt(3.0) * (w_max - 2.0 * kEarthRate_rad_s) / (8.0 * rho * v);
 }
 
+double routeCurvatureLimit_1_m(double focal_length_m, double image_speed_m_s, double range_m,
+                               double max_torque_N_m, const Eigen::Matrix3d& inertia_kg_m2) {
+  return curvatureLimit_1_m(focal_length_m, maxRateEstimate_rad_s(max_torque_N_m, inertia_kg_m2),
+                             range_m, image_speed_m_s);
+}
+
 }  // namespace vizir

@@ -78,4 +78,10 @@ double maxRateEstimate_rad_s(double max_torque_N_m, const Eigen::Matrix3d& inert
 double curvatureLimit_1_m(double focal_length_m, double max_rate_rad_s, double slant_range_m,
                            double image_speed_m_s);
 
+/// 000 eq 12's limit for a route seen from `range_m` (f, V*: the camera's focal length and image
+/// speed; M0 and J: the spacecraft's torque limit and inertia): curvatureLimit_1_m at
+/// maxRateEstimate_rad_s. core/route measures a route's curvature; this is what it is held to.
+double routeCurvatureLimit_1_m(double focal_length_m, double image_speed_m_s, double range_m,
+                               double max_torque_N_m, const Eigen::Matrix3d& inertia_kg_m2);
+
 }  // namespace vizir

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/control/error_bounds.hpp"
 #include "core/earth/constants.hpp"
 #include "core/guidance/area_strips.hpp"
 #include "core/guidance/optimal/optimal_path_law.hpp"

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/control/error_bounds.hpp"
 #include "core/earth/ellipsoid.hpp"
 #include "core/route/route_curvature.hpp"
 #include "core/route/spline_route.hpp"

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/control/error_bounds.hpp"
 #include "core/earth/constants.hpp"
 #include "core/util/errors.hpp"
 
@@ -44,12 +43,6 @@ CurvatureReport routeCurvature(const RouteCurve& curve, const Ellipsoid& earth, 
   }
   r.at = earth.toGeodetic(curve.point_ecef_m(r.at_arc_length_m));
   return r;
-}
-
-double routeCurvatureLimit_1_m(double focal_length_m, double image_speed_m_s, double range_m,
-                               double max_torque_N_m, const Eigen::Matrix3d& inertia_kg_m2) {
-  return curvatureLimit_1_m(focal_length_m, maxRateEstimate_rad_s(max_torque_N_m, inertia_kg_m2),
-                             range_m, image_speed_m_s);
 }
 
 CurvatureReport checkRouteCurvature(const RouteCurve& curve, const Ellipsoid& earth,

@@ -1,4 +1,5 @@
-// Curvature of a route on the ground, checked against what the actuators allow (000 §3.5).
+// Curvature of a route on the ground, checked against what the actuators allow (000 §3.5; the
+// limit itself is core/control/error_bounds.hpp's routeCurvatureLimit_1_m).
 //
 // Geodesic curvature kappa_g = (dT/ds) . (n x T), T the unit tangent, n the ellipsoid normal: the
 // turning of the route within the surface (zero on an orthodromic route), which is what the
@@ -25,11 +26,6 @@ double geodesicCurvature_1_m(const RouteCurve& curve, const Ellipsoid& earth, do
 /// Max |kappa_g| sampled every `step_m` (and at the ends).
 CurvatureReport routeCurvature(const RouteCurve& curve, const Ellipsoid& earth,
                                double step_m = 100.0);
-
-/// 000 eq 12's limit for a route seen from `range_m` (f, V*: the camera's focal length and image
-/// speed; M0 and J: the spacecraft's torque limit and inertia).
-double routeCurvatureLimit_1_m(double focal_length_m, double image_speed_m_s, double range_m,
-                               double max_torque_N_m, const Eigen::Matrix3d& inertia_kg_m2);
 
 /// NoSolutionError naming the first place (lat, lon in degrees, arc length) where |kappa_g|
 /// exceeds the limit, with both values; otherwise the report.

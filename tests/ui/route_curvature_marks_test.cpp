@@ -9,6 +9,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "core/control/error_bounds.hpp"
 #include "core/guidance/guidance_environment.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/route/route_curvature.hpp"

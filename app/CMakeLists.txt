@@ -23,6 +23,6 @@ endif()
 if(TARGET vizir_render)
   file(GLOB VIZIR_CLI_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/render/*.cpp)
   target_sources(vizir-cli PRIVATE ${VIZIR_CLI_RENDER_SOURCES})
-  target_link_libraries(vizir-cli PRIVATE vizir_render vizir_ui Qt6::Concurrent)
+  target_link_libraries(vizir-cli PRIVATE vizir_render Qt6::Concurrent)  # no Widgets
   add_dependencies(vizir-cli qosmesa)
 endif()

@@ -1,5 +1,5 @@
 # The architecture's checks: includes go one way through core's layers (core/layers.cmake),
-# and an installed core builds a consumer (tests/consumer).
+# vizir-cli links no Widgets, and an installed core builds a consumer (tests/consumer).
 include(${PROJECT_SOURCE_DIR}/core/layers.cmake)
 set(VIZIR_LAYER_ARGS "")
 foreach(layer IN LISTS VIZIR_CORE_LAYERS)
@@ -20,6 +20,12 @@ add_test(NAME layers.detects_cycle
 set_tests_properties(layers.detects_cycle PROPERTIES PASS_REGULAR_EXPRESSION
   "include cycle within layer base: core/earth -> core/time \\(core/earth/sun.hpp:3\\), core/time -> core/earth")
 set_tests_properties(layers.one_way layers.detects_wrong_way layers.detects_cycle PROPERTIES LABELS core)
+
+if(TARGET vizir_render)
+  add_test(NAME layers.cli_links_no_widgets
+           COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:vizir-cli> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_widgets.cmake)
+  set_tests_properties(layers.cli_links_no_widgets PROPERTIES LABELS cli)
+endif()
 
 add_test(NAME layers.install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}

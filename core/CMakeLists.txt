@@ -8,7 +8,7 @@ include(GNUInstallDirs)
 
 set(VIZIR_CORE_LAYER_DEPS_base Eigen3::Eigen PkgConfig::ERFA PkgConfig::GEOGRAPHICLIB Threads::Threads)
 set(VIZIR_CORE_LAYER_DEPS_scenario nlohmann_json::nlohmann_json)
-set(VIZIR_CORE_LAYER_DEPS_runs PkgConfig::PUGIXML)
+set(VIZIR_CORE_LAYER_DEPS_geometry PkgConfig::PUGIXML)
 
 # Every directory of core/ is in a layer: one left out would silently not be built.
 set(declared "")

@@ -3,7 +3,7 @@
 
 #include "app/cli/command.hpp"
 #include "core/mission/mission_json.hpp"
-#include "core/orbit/orbit_check.hpp"
+#include "core/mission/orbit_check.hpp"
 
 namespace vizir::cli {
 namespace {

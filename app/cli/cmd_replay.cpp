@@ -8,7 +8,7 @@
 #include "core/io/run_files.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
-#include "core/telemetry/replay_run.hpp"
+#include "core/replay/replay_run.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir::cli {

@@ -104,4 +104,10 @@ Eigen::Matrix3d EarthRotation::R_ecef_from_eci_direct(double t_s) const {
   return fromErfa(rc2t);
 }
 
+Eigen::Vector3d earthPoleEci(const JulianDate2& tt) {
+  double rc2i[3][3];
+  eraC2i06a(tt.jd1, tt.jd2, rc2i);
+  return Eigen::Vector3d(rc2i[2][0], rc2i[2][1], rc2i[2][2]).normalized();
+}
+
 }  // namespace vizir

@@ -32,6 +32,10 @@
 
 namespace vizir {
 
+/// The Earth's rotation pole (CIP) in GCRF at TT: the third row of eraC2i06a's matrix (the pole
+/// of the J2 field, core/orbit/numerical_ephemeris.hpp).
+Eigen::Vector3d earthPoleEci(const JulianDate2& tt);
+
 class EarthRotation {
  public:
   explicit EarthRotation(const MissionClock& clock, double node_step_s = 300.0);

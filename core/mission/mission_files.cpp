@@ -9,12 +9,6 @@ namespace vizir {
 
 namespace fs = std::filesystem;
 
-std::string ephemerisPath(const OrbitSpec& o) {
-  const fs::path f(o.ephemeris_file);
-  if (f.is_absolute() || o.base_dir.empty() || o.ephemeris_file.empty()) return o.ephemeris_file;
-  return (fs::path(o.base_dir) / f).string();
-}
-
 namespace mission_detail {
 
 std::string folderOf(const std::string& scenario_path) {

@@ -1,8 +1,7 @@
 #include "core/orbit/make_ephemeris.hpp"
 
-#include <erfa.h>
-
 #include "core/earth/constants.hpp"
+#include "core/frames/earth_rotation.hpp"
 #include "core/orbit/initial_state.hpp"
 #include "core/orbit/file_ephemeris.hpp"
 #include "core/orbit/kepler_ephemeris.hpp"
@@ -10,12 +9,6 @@
 #include "core/orbit/tle_ephemeris.hpp"
 
 namespace vizir {
-
-Eigen::Vector3d earthPoleEci(const JulianDate2& tt) {
-  double rc2i[3][3];
-  eraC2i06a(tt.jd1, tt.jd2, rc2i);
-  return Eigen::Vector3d(rc2i[2][0], rc2i[2][1], rc2i[2][2]).normalized();
-}
 
 std::unique_ptr<Ephemeris> makeEphemeris(const OrbitSpec& spec, const MissionClock& clock,
                                          double t0_s, double t1_s, EllipsoidKind ellipsoid) {

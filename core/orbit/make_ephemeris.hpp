@@ -21,7 +21,4 @@ std::unique_ptr<Ephemeris> makeEphemeris(const OrbitSpec& spec, const MissionClo
                                          double t0_s, double t1_s,
                                          EllipsoidKind ellipsoid = EllipsoidKind::Wgs84);
 
-/// The Earth's rotation pole (CIP) in GCRF at TT: the third row of eraC2i06a's matrix.
-Eigen::Vector3d earthPoleEci(const JulianDate2& tt);
-
 }  // namespace vizir

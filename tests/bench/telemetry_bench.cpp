@@ -4,7 +4,7 @@
 //     10 arcsec noise) in memory: build the replay (cleaning, sliding least-squares smoothing,
 //     orbit-aware blend, MRP spline) and sample it at every second. The budget: 0.5 s.
 //   BM_ReplayCli/DAYS: `vizir-cli replay TM.csv --scenario demo.json --out r.csv` through the
-//     command's own code path (core/telemetry/replay_run.hpp) on a generated telemetry CSV of 1
+//     command's own code path (core/replay/replay_run.hpp) on a generated telemetry CSV of 1
 //     or 10 days at 1 Hz (with time_utc; the scenario's epoch puts the Sun and Moon columns in).
 //     The goals: 1 day <= 0.5 s, 10 days <= 5 s, time linear in the data.
 //   BM_ReplayStage/STAGE: the CLI's stages on the one-day file, each alone: 0 reading the CSV,
@@ -23,7 +23,7 @@
 #include "core/orbit/keplerian_elements.hpp"
 #include "core/telemetry/replay.hpp"
 #include "core/telemetry/replay_csv.hpp"
-#include "core/telemetry/replay_run.hpp"
+#include "core/replay/replay_run.hpp"
 #include "core/telemetry/synthesizer.hpp"
 #include "core/telemetry/telemetry_csv.hpp"
 #include "core/telemetry/telemetry_file.hpp"

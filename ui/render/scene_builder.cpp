@@ -11,7 +11,7 @@
 #include "core/imaging/sight.hpp"
 #include "core/mission/mission_names.hpp"
 #include "core/simulation/plan_reference.hpp"
-#include "core/telemetry/replay_discrepancy.hpp"
+#include "core/replay/replay_discrepancy.hpp"
 #include "core/time/utc_time.hpp"
 
 namespace vizir::render {
@@ -292,7 +292,7 @@ SceneState SceneBuilder::atTelemetry(const ReplaySample& tm) const {
   s.q_cam_from_eci = g.q_cam_from_eci;
   const SceneStretch* st = activeStretch(tm.t_s);
   addCamera(s, g, st ? st->guidance->reference_array : 0, st ? st->guidance->height_m : 0.0);
-  if (st) {  // how far the telemetry is from the plan (core/telemetry/replay_discrepancy.hpp)
+  if (st) {  // how far the telemetry is from the plan (core/replay/replay_discrepancy.hpp)
     const Discrepancy d =
         discrepancyAgainst(tm, st->plan->sample(*st->guidance, tm.t_s), q_cam_from_body_);
     s.overlay.push_back(fmt("vs plan: attitude %.4f deg, rate %.4f deg/s", d.attitude_angle_rad * kRadToDeg,

@@ -1,6 +1,6 @@
 // The "Telemetry" dock: telemetry against the plan over time, three Qt Charts (the attitude
 // difference angle in body axes, arcsec; the rate difference, deg/s; the position difference, m;
-// core/telemetry/replay_discrepancy.hpp) with a vertical marker at the current time. Points only
+// core/replay/replay_discrepancy.hpp) with a vertical marker at the current time. Points only
 // where both the telemetry and the plan are there.
 #pragma once
 

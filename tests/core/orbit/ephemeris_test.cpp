@@ -2,6 +2,7 @@
 
 #include "core/earth/constants.hpp"
 #include "core/earth/sun.hpp"
+#include "core/frames/earth_rotation.hpp"
 #include "core/orbit/initial_state.hpp"
 #include "core/orbit/kepler_ephemeris.hpp"
 #include "core/orbit/keplerian_elements.hpp"

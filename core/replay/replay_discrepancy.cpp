@@ -1,4 +1,4 @@
-#include "core/telemetry/replay_discrepancy.hpp"
+#include "core/replay/replay_discrepancy.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "core/telemetry/replay_run.hpp"
+#include "core/replay/replay_run.hpp"
 
 #include <algorithm>
 #include <optional>

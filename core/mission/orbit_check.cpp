@@ -1,4 +1,4 @@
-#include "core/orbit/orbit_check.hpp"
+#include "core/mission/orbit_check.hpp"
 
 #include <algorithm>
 

@@ -7,7 +7,7 @@
 #include "core/earth/constants.hpp"
 #include "core/mission/mission_json.hpp"
 #include "core/simulation/plan_reference.hpp"
-#include "core/telemetry/replay_discrepancy.hpp"
+#include "core/replay/replay_discrepancy.hpp"
 #include "core/telemetry/synthesizer.hpp"
 
 namespace vizir {

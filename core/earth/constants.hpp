@@ -1,11 +1,10 @@
 // Earth and orbit constants, SI, units in the names.
 #pragma once
 
+#include "core/math/angles.hpp"
+
 namespace vizir {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-constexpr double kRadToDeg = 180.0 / kPi;
 constexpr double kSecondsPerDay = 86400.0;
 
 /// Earth's gravitational parameter, m^3/s^2 (WGS-84 / EGM96 value, brief of the orbit branch).

@@ -8,6 +8,7 @@
 #include "core/guidance/centre_yaw.hpp"
 #include "core/guidance/local_orbital_frame.hpp"
 #include "core/imaging/sight.hpp"
+#include "core/math/angles.hpp"
 #include "core/math/quaternion_kinematics.hpp"
 #include "core/util/errors.hpp"
 
@@ -58,8 +59,8 @@ Eigen::Quaterniond trackStartAttitude(const GuidanceEnvironment& env, const Spac
     const RayIntersection hit = intersectRay(env.ellipsoid(), s.ecef.r_m, n);
     if (hit.hit != RayHit::Hit) {
       std::ostringstream msg;
-      msg << "at t = " << s.t_s << " s the line of sight at pitch " << pitch_rad * 57.29577951308232
-          << " deg, roll " << roll_rad * 57.29577951308232 << " deg misses the Earth";
+      msg << "at t = " << s.t_s << " s the line of sight at pitch " << pitch_rad * kRadToDeg
+          << " deg, roll " << roll_rad * kRadToDeg << " deg misses the Earth";
       throw NoSolutionError(msg.str());
     }
     // Exact eq 3.22: Vz(0,0) = 0 for a sight line that does not turn inertially, i.e. a rate

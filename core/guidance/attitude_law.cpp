@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/math/finite_difference.hpp"
 #include "core/math/quaternion_kinematics.hpp"
 
 namespace vizir {
@@ -16,8 +17,8 @@ AttitudeNode differentiate(const AttitudeLaw& law, double t) {
   };
   const Eigen::Vector4d qm2 = at(-2 * h), qm1 = at(-h), qp1 = at(h), qp2 = at(2 * h);
   // Fourth-order central stencils for the first and second derivatives.
-  const Eigen::Vector4d dq = (qm2 - 8.0 * qm1 + 8.0 * qp1 - qp2) / (12.0 * h);
-  const Eigen::Vector4d ddq = (-qm2 + 16.0 * qm1 - 30.0 * q0 + 16.0 * qp1 - qp2) / (12.0 * h * h);
+  const Eigen::Vector4d dq = centralFirstDerivative(qm2, qm1, qp1, qp2, h);
+  const Eigen::Vector4d ddq = centralSecondDerivative(qm2, qm1, q0, qp1, qp2, h);
   AttitudeNode n;
   n.t_s = t;
   n.q = fromWxyz(q0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/math/hermite.hpp"
 #include "core/math/quaternion_kinematics.hpp"
 
 namespace vizir {
@@ -27,13 +28,7 @@ AttitudeTrack::AttitudeTrack(const std::vector<AttitudeNode>& nodes) : nodes_(no
     const Eigen::Vector4d s0 = h * h * quatSecondDerivative(p0, a.w_rad_s, a.eps_rad_s2);
     const Eigen::Vector4d s1 = h * h * quatSecondDerivative(p1, b.w_rad_s, b.eps_rad_s2);
     // Quintic with p(0) = p0, p'(0) = d0, p''(0) = s0, p(1) = p1, p'(1) = d1, p''(1) = s1.
-    Coeffs c;
-    c[0] = p0;
-    c[1] = d0;
-    c[2] = 0.5 * s0;
-    c[3] = 10.0 * (p1 - p0) - 6.0 * d0 - 4.0 * d1 - 1.5 * s0 + 0.5 * s1;
-    c[4] = -15.0 * (p1 - p0) + 8.0 * d0 + 7.0 * d1 + 1.5 * s0 - s1;
-    c[5] = 6.0 * (p1 - p0) - 3.0 * (d0 + d1) - 0.5 * s0 + 0.5 * s1;
+    const Coeffs c = quinticHermiteCoefficients<Eigen::Vector4d>(p0, d0, s0, p1, d1, s1);
     coeffs_.push_back(c);
   }
 }
@@ -45,10 +40,8 @@ AttitudeSample AttitudeTrack::at(double t_s) const {
   const double h = times_[i + 1] - times_[i];
   const double s = (t - times_[i]) / h;
   const Coeffs& c = coeffs_[i];
-  Eigen::Vector4d p = c[5], dp = 5.0 * c[5], ddp = 20.0 * c[5];
-  for (int k = 4; k >= 0; --k) p = p * s + c[k];
-  for (int k = 4; k >= 1; --k) dp = dp * s + double(k) * c[k];
-  for (int k = 4; k >= 2; --k) ddp = ddp * s + double(k * (k - 1)) * c[k];
+  const Eigen::Vector4d p = quinticDerivativeInU(c, s, 0);
+  Eigen::Vector4d dp = quinticDerivativeInU(c, s, 1), ddp = quinticDerivativeInU(c, s, 2);
   dp /= h;
   ddp /= h * h;
   // Normalise, carrying the derivatives of p / |p| so that w and eps stay those of the attitude.

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "core/earth/ellipsoid_normal.hpp"
+
 namespace vizir {
 
 Eigen::Matrix3d R_ecef_from_orbital(const SpacecraftSample& s, VerticalKind vertical,
@@ -10,8 +12,7 @@ Eigen::Matrix3d R_ecef_from_orbital(const SpacecraftSample& s, VerticalKind vert
   Eigen::Vector3d up = s.ecef.r_m.normalized();
   if (vertical == VerticalKind::Geodetic) {
     const Geodetic g = earth.toGeodetic(s.ecef.r_m);
-    up = Eigen::Vector3d(std::cos(g.lat_rad) * std::cos(g.lon_rad),
-                         std::cos(g.lat_rad) * std::sin(g.lon_rad), std::sin(g.lat_rad));
+    up = ellipsoidNormalEcef(g.lat_rad, g.lon_rad);
   }
   const Eigen::Vector3d h_ecef = s.R_ecef_from_eci * s.eci.r_m.cross(s.eci.v_m_s);
   const Eigen::Vector3d x = h_ecef.cross(up).normalized();

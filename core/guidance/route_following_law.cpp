@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "core/earth/constants.hpp"
+#include "core/earth/ellipsoid_normal.hpp"
+#include "core/imaging/visibility_rule.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
@@ -76,7 +78,7 @@ double RouteFollowingLaw::sRate(double t_s, double s_m) const {
   const SpacecraftSample sc = env_.at(t_s);
   const Eigen::Vector3d r_p = curve_.point_ecef_m(s_m);
   const RouteFrame f = routeFrame(sc.ecef.r_m, r_p, curve_.tangent_ecef(s_m));
-  const double off_nadir = std::acos(std::clamp(-f.e1.dot(sc.ecef.r_m.normalized()), -1.0, 1.0));
+  const double off_nadir = offNadirAngle_rad(f.e1, sc.ecef.r_m);
   if (off_nadir > max_off_nadir_rad_) {
     std::ostringstream why;
     why << "the route point is " << off_nadir * kRadToDeg << " deg off nadir, beyond the limit of "
@@ -85,9 +87,7 @@ double RouteFollowingLaw::sRate(double t_s, double s_m) const {
   }
   // Visible only if the sight line enters the surface there: rho . n < 0 (n the outward normal).
   const Geodetic g = env_.ellipsoid().toGeodetic(r_p);
-  const Eigen::Vector3d normal(std::cos(g.lat_rad) * std::cos(g.lon_rad),
-                               std::cos(g.lat_rad) * std::sin(g.lon_rad), std::sin(g.lat_rad));
-  if (f.e1.dot(normal) >= 0.0) refuse(t_s, "the route point is behind the Earth's limb");
+  if (!sightEntersSurface(f.e1, ellipsoidNormalEcef(g.lat_rad, g.lon_rad))) refuse(t_s, "the route point is behind the Earth's limb");
   if (f.tau_along_e2 < 1e-3) refuse(t_s, "the route runs along the line of sight");
   return env_.camera().image_speed_m_s * f.rho_m /
          (env_.camera().focal_length_m * f.tau_along_e2);
@@ -112,6 +112,13 @@ double RouteFollowingLaw::arcLengthAt(double t_s) const {
   const double x2 = x * x, x3 = x2 * x;
   return (2 * x3 - 3 * x2 + 1) * s_nodes_[k] + (x3 - 2 * x2 + x) * h * s_dot_nodes_[k] +
          (-2 * x3 + 3 * x2) * s_nodes_[k + 1] + (x3 - x2) * h * s_dot_nodes_[k + 1];
+}
+
+std::optional<GroundTarget> RouteFollowingLaw::target(double t_s) const {
+  GroundTarget g;
+  g.arc_length_m = arcLengthAt(t_s);
+  g.point_ecef_m = curve_.point_ecef_m(*g.arc_length_m);
+  return g;
 }
 
 Eigen::Quaterniond RouteFollowingLaw::q_cam_from_ecef(double t_s) const {

@@ -6,6 +6,7 @@
 
 #include "core/earth/constants.hpp"
 #include "core/frames/eci_ecef.hpp"
+#include "core/math/hermite.hpp"
 #include "core/math/mrp.hpp"
 #include "core/util/errors.hpp"
 
@@ -13,21 +14,6 @@ namespace vizir {
 namespace {
 
 constexpr int kChecks = 400;
-
-// Quintic coefficients in x = t / T from value, first, second derivative (in t) at both ends.
-Eigen::Matrix<double, 3, 6> quintic(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
-                                    const Eigen::Vector3d& a0, const Eigen::Vector3d& p1,
-                                    const Eigen::Vector3d& v1, const Eigen::Vector3d& a1, double T) {
-  const Eigen::Vector3d d0 = T * v0, d1 = T * v1, s0 = T * T * a0, s1 = T * T * a1, dp = p1 - p0;
-  Eigen::Matrix<double, 3, 6> c;
-  c.col(0) = p0;
-  c.col(1) = d0;
-  c.col(2) = 0.5 * s0;
-  c.col(3) = 10.0 * dp - 6.0 * d0 - 4.0 * d1 - 1.5 * s0 + 0.5 * s1;
-  c.col(4) = -15.0 * dp + 8.0 * d0 + 7.0 * d1 + 1.5 * s0 - s1;
-  c.col(5) = 6.0 * dp - 3.0 * (d0 + d1) - 0.5 * s0 + 0.5 * s1;
-  return c;
-}
 
 }  // namespace
 
@@ -76,16 +62,16 @@ Slew::Slew(const GuidanceEnvironment& env, const SlewEnd& from, const SlewEnd& t
   if (delta.w() < 0.0) delta.coeffs() *= -1.0;
   const Eigen::Vector3d s0 = Eigen::Vector3d::Zero(), s1 = mrpFromQuaternion(delta);
   const Eigen::Vector3d sd0 = mrpRate(s0, a.w_rad_s), sd1 = mrpRate(s1, b.w_rad_s);
-  c_ = quintic(s0, sd0, mrpSecondDerivative(s0, sd0, a.w_rad_s, a.eps_rad_s2), s1, sd1,
-               mrpSecondDerivative(s1, sd1, b.w_rad_s, b.eps_rad_s2), T_);
+  // Quintic in x = t / T from value, first, second derivative (in t) at both ends.
+  c_ = quinticHermiteCoefficients<Eigen::Vector3d>(
+      s0, T_ * sd0, T_ * T_ * mrpSecondDerivative(s0, sd0, a.w_rad_s, a.eps_rad_s2), s1, T_ * sd1,
+      T_ * T_ * mrpSecondDerivative(s1, sd1, b.w_rad_s, b.eps_rad_s2));
 }
 
 AttitudeSample Slew::inertialAt(double t_s) const {
   const double x = std::clamp((t_s - from_.t_s) / T_, 0.0, 1.0);
-  Eigen::Vector3d s = c_.col(5), sd = 5.0 * c_.col(5), sdd = 20.0 * c_.col(5);
-  for (int k = 4; k >= 0; --k) s = s * x + c_.col(k);
-  for (int k = 4; k >= 1; --k) sd = sd * x + double(k) * c_.col(k);
-  for (int k = 4; k >= 2; --k) sdd = sdd * x + double(k * (k - 1)) * c_.col(k);
+  const Eigen::Vector3d s = quinticDerivativeInU(c_, x, 0);
+  Eigen::Vector3d sd = quinticDerivativeInU(c_, x, 1), sdd = quinticDerivativeInU(c_, x, 2);
   sd /= T_;
   sdd /= T_ * T_;
   AttitudeSample out;

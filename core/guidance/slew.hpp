@@ -13,6 +13,7 @@
 // w_b, eps_b the body rate and acceleration (camera mount applied), J the inertia.
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "core/guidance/attitude_track.hpp"
@@ -56,7 +57,7 @@ class Slew {
   SlewEnd from_, to_;
   double T_;
   Eigen::Quaterniond lambda_a_;               ///< q_eci_from_cam at the start
-  Eigen::Matrix<double, 3, 6> c_;              ///< sigma(t) = sum c_k (t / T)^k
+  std::array<Eigen::Vector3d, 6> c_;           ///< sigma(t) = sum c_k (t / T)^k
 };
 
 /// The slew from `from` to `to`; InputError when it breaks the limits, saying how long the

@@ -6,8 +6,10 @@ Hermite3d quinticHermite(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
                          const Eigen::Vector3d& a0, const Eigen::Vector3d& p1,
                          const Eigen::Vector3d& v1, const Eigen::Vector3d& a1, double h,
                          double s) {
-  // p(u) = sum c_k u^k, u = s/h in [0, 1]; derivative data scaled by h, h^2. Coefficients from
-  // the 6 end conditions (standard quintic Hermite basis).
+  // p(u) = sum c_k u^k, u = s/h in [0, 1]; derivative data scaled by h, h^2. The basis of
+  // quinticHermiteCoefficients (hermite.hpp) written out with c5's -3 V0 - 3 V1 expanded: the
+  // ephemerides' rounding, kept so that every output stays byte for byte what it was (the
+  // template's -3 (V0 + V1) moves the last bits of every attitude downstream).
   const Eigen::Vector3d P0 = p0, P1 = p1, V0 = v0 * h, V1 = v1 * h, A0 = a0 * (h * h),
                         A1 = a1 * (h * h);
   const Eigen::Vector3d c0 = P0, c1 = V0, c2 = 0.5 * A0;

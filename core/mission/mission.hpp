@@ -125,6 +125,9 @@ enum class VerticalKind { Geocentric, Geodetic };
 /// path-following routes take route_following (default) or optimal.
 enum class LawKind { ZeroPitch, Alignment, Optimal, RouteFollowing };
 
+/// A track route's span when the file gives no duration_s (interfaces.md "routes").
+constexpr double kDefaultTrackDuration_s = 60.0;
+
 struct RouteSpec {
   RouteKind kind = RouteKind::Track;
   LawKind law = LawKind::Alignment;

@@ -16,9 +16,13 @@ double j2NodalRate_rad_s(double a_m, double e, double i_rad) {
   return -1.5 * n * kEarthJ2 * k * k * std::cos(i_rad);
 }
 
-double sunSynchronousInclination_rad(double a_m) {
+double sunSynchronousCosInclination(double a_m) {
   const double unit_rate = -j2NodalRate_rad_s(a_m, 0.0, 0.0);  // rate for cos i = 1, negated
-  const double cos_i = -kSunSynchronousNodeRate_rad_s / unit_rate;
+  return -kSunSynchronousNodeRate_rad_s / unit_rate;
+}
+
+double sunSynchronousInclination_rad(double a_m) {
+  const double cos_i = sunSynchronousCosInclination(a_m);
   if (!(cos_i >= -1.0)) throw NoSolutionError("no sun-synchronous inclination at this altitude");
   return std::acos(cos_i);
 }

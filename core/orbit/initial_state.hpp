@@ -18,6 +18,10 @@
 
 namespace vizir {
 
+/// cos i that makes the J2 nodal rate of a circular orbit of radius a_m the Sun's mean rate:
+/// below -1 where J2 is too weak for any sun-synchronous orbit (the validator's test too).
+double sunSynchronousCosInclination(double a_m);
+
 /// Inclination of a circular sun-synchronous orbit of radius a_m, rad (> 90 deg). Throws
 /// NoSolutionError when none exists (a > ~12350 km).
 double sunSynchronousInclination_rad(double a_m);

@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include "core/imaging/sight.hpp"
+#include "core/math/angles.hpp"
 
 namespace vizir {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 GeoTimePoint toPoint(const Ellipsoid& e, double t, const Eigen::Vector3d& r_ecef_m) {
   const Geodetic g = e.toGeodetic(r_ecef_m);

@@ -8,8 +8,6 @@
 namespace vizir {
 namespace {
 
-constexpr double kDefaultTrackDuration_s = 60.0;  // as core/guidance/guidance_plan.cpp
-
 std::string label(const RouteSpec& r, int k) {
   return "/routes/" + std::to_string(k) + (r.name.empty() ? "" : " ('" + r.name + "')");
 }

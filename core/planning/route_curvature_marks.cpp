@@ -27,7 +27,7 @@ namespace {
 std::optional<double> rangeEstimate_m(const Mission& m, const RouteSpec& spec, const Eigen::Vector3d& start_ecef_m,
                                       const GuidanceEnvironment* env, double t0_s, double t1_s) {
   if (env && spec.start_s >= t0_s && spec.start_s <= t1_s)
-    return env->at(spec.start_s).ecef.r_m.norm() - start_ecef_m.norm();
+    return curvatureRange_m(env->at(spec.start_s).ecef.r_m, start_ecef_m);
   switch (m.orbit.kind) {
     case OrbitKind::Circular:
     case OrbitKind::SunSynchronous: return m.orbit.altitude_km * 1e3 - spec.height_m;

@@ -12,7 +12,6 @@ namespace vizir {
 namespace {
 
 constexpr double kWindowStep_s = 10.0;
-constexpr double kDefaultTrackDuration_s = 60.0;  // as core/guidance/guidance_plan.cpp
 
 // Worst off-nadir angle of the points at t (deg); 180 when one is below its horizon.
 double worstOffNadirDeg(const GuidanceEnvironment& env, const std::vector<LatLonDeg>& points,

@@ -3,23 +3,25 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/earth/ellipsoid_normal.hpp"
+#include "core/imaging/visibility_rule.hpp"
+#include "core/math/angles.hpp"
+
 namespace vizir {
 namespace {
 
-constexpr double kRad = M_PI / 180.0;
 constexpr double kEdgeTolerance_s = 0.05;
 
 }  // namespace
 
 PointLook lookAt(const SpacecraftSample& sc, const Ellipsoid& earth, const LatLonDeg& p, double height_m) {
-  const Eigen::Vector3d target = earth.toEcef_m({p.lat_deg * kRad, p.lon_deg * kRad, height_m});
+  const Eigen::Vector3d target = earth.toEcef_m({p.lat_deg * kDegToRad, p.lon_deg * kDegToRad, height_m});
   const Eigen::Vector3d& r = sc.ecef.r_m;
   const Eigen::Vector3d sight = (target - r).normalized();
-  const double lat = p.lat_deg * kRad, lon = p.lon_deg * kRad;
-  const Eigen::Vector3d normal(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+  const double lat = p.lat_deg * kDegToRad, lon = p.lon_deg * kDegToRad;
   PointLook look;
-  look.above_horizon = (r - target).dot(normal) > 0.0;
-  look.off_nadir_deg = std::acos(std::clamp(-sight.dot(r.normalized()), -1.0, 1.0)) / kRad;
+  look.above_horizon = sightEntersSurface(sight, ellipsoidNormalEcef(lat, lon));
+  look.off_nadir_deg = offNadirAngle_rad(sight, r) / kDegToRad;
   return look;
 }
 

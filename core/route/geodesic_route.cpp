@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/earth/constants.hpp"
+#include "core/math/finite_difference.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
@@ -44,8 +45,8 @@ Eigen::Vector3d GeodesicRoute::tangent_ecef(double s_m) const {
   // Lifted curve: fourth-order central difference over 50 m (truncation ~(ds/R)^4, rounding
   // ~2e-11 in direction).
   const double ds = 50.0;
-  return (point_ecef_m(s_m - 2 * ds) - 8.0 * point_ecef_m(s_m - ds) + 8.0 * point_ecef_m(s_m + ds) -
-          point_ecef_m(s_m + 2 * ds)) / (12.0 * ds);
+  return centralFirstDerivative(point_ecef_m(s_m - 2 * ds), point_ecef_m(s_m - ds),
+                                point_ecef_m(s_m + ds), point_ecef_m(s_m + 2 * ds), ds);
 }
 
 }  // namespace vizir

@@ -5,23 +5,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/math/hermite.hpp"
+
 namespace vizir {
 namespace {
 
 // Quintic Hermite coefficients in s in [0, 1] from values, first and second derivatives (in u,
-// scaled here by h and h^2): the same basis as core/guidance/attitude_track.cpp.
-Eigen::Matrix<double, 1, 6> hermite(double p0, double m0, double M0, double p1, double m1,
-                                    double M1, double h) {
-  const double d0 = h * m0, d1 = h * m1, s0 = h * h * M0, s1 = h * h * M1, dp = p1 - p0;
-  Eigen::Matrix<double, 1, 6> c;
-  c << p0, d0, 0.5 * s0, 10.0 * dp - 6.0 * d0 - 4.0 * d1 - 1.5 * s0 + 0.5 * s1,
-      -15.0 * dp + 8.0 * d0 + 7.0 * d1 + 1.5 * s0 - s1,
-      6.0 * dp - 3.0 * (d0 + d1) - 0.5 * s0 + 0.5 * s1;
-  return c;
+// scaled here by h and h^2).
+std::array<double, 6> hermite(double p0, double m0, double M0, double p1, double m1, double M1,
+                              double h) {
+  return quinticHermiteCoefficients(p0, h * m0, h * h * M0, p1, h * m1, h * h * M1);
 }
 
 // Third and fourth derivatives (in u) of the interval polynomial at s = 0 and s = 1.
-Eigen::Vector4d endDerivatives(const Eigen::Matrix<double, 1, 6>& c, double h) {
+Eigen::Vector4d endDerivatives(const std::array<double, 6>& c, double h) {
   const double h3 = h * h * h, h4 = h3 * h;
   return {6.0 * c[3] / h3, (6.0 * c[3] + 24.0 * c[4] + 60.0 * c[5]) / h3, 24.0 * c[4] / h4,
           (24.0 * c[4] + 120.0 * c[5]) / h4};
@@ -66,10 +63,12 @@ QuinticSpline::QuinticSpline(const std::vector<double>& knots,
     x[k] = lu.solve(-residual(zero, p[k]));
   }
   for (size_t i = 0; i + 1 < n; ++i) {
-    Eigen::Matrix<double, 3, 6> c;
-    for (int k = 0; k < 3; ++k)
-      c.row(k) = hermite(p[k][i], x[k][2 * i], x[k][2 * i + 1], p[k][i + 1], x[k][2 * i + 2],
-                         x[k][2 * i + 3], u_[i + 1] - u_[i]);
+    std::array<Eigen::Vector3d, 6> c;
+    for (int k = 0; k < 3; ++k) {
+      const std::array<double, 6> ck = hermite(p[k][i], x[k][2 * i], x[k][2 * i + 1], p[k][i + 1],
+                                               x[k][2 * i + 2], x[k][2 * i + 3], u_[i + 1] - u_[i]);
+      for (int j = 0; j < 6; ++j) c[j][k] = ck[j];
+    }
     c_.push_back(c);
   }
 }
@@ -85,12 +84,7 @@ Eigen::Vector3d QuinticSpline::derivative(double u, int order) const {
   const size_t i = interval(u);
   const double h = u_[i + 1] - u_[i], s = (u - u_[i]) / h;
   // d^order/ds^order of sum c_k s^k, then / h^order.
-  Eigen::Vector3d out = Eigen::Vector3d::Zero();
-  for (int k = 5; k >= order; --k) {
-    double fall = 1.0;
-    for (int j = 0; j < order; ++j) fall *= k - j;
-    out = out * s + fall * c_[i].col(k);
-  }
+  const Eigen::Vector3d out = quinticDerivativeInU(c_[i], s, order);
   return out / std::pow(h, order);
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 namespace vizir {
@@ -23,7 +24,7 @@ class QuinticSpline {
  private:
   size_t interval(double u) const;
   std::vector<double> u_;
-  std::vector<Eigen::Matrix<double, 3, 6>> c_;  ///< coefficients in s = (u - u_i) / h
+  std::vector<std::array<Eigen::Vector3d, 6>> c_;  ///< coefficients in s = (u - u_i) / h
 };
 
 }  // namespace vizir

@@ -8,6 +8,7 @@
 
 #include "core/control/error_bounds.hpp"
 #include "core/earth/constants.hpp"
+#include "core/earth/ellipsoid_normal.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
@@ -15,8 +16,7 @@ namespace {
 
 Eigen::Vector3d normalAt(const Ellipsoid& earth, const Eigen::Vector3d& p) {
   const Geodetic g = earth.toGeodetic(p);
-  return {std::cos(g.lat_rad) * std::cos(g.lon_rad), std::cos(g.lat_rad) * std::sin(g.lon_rad),
-          std::sin(g.lat_rad)};
+  return ellipsoidNormalEcef(g.lat_rad, g.lon_rad);
 }
 
 }  // namespace

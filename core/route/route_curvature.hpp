@@ -19,6 +19,12 @@ struct CurvatureReport {
   Geodetic at;                     ///< its place
 };
 
+/// 000 eq 12's range rho for a route: the spacecraft's height over the route's start (its nearest
+/// sight), |r_sc| - |r_start|, m.
+inline double curvatureRange_m(const Eigen::Vector3d& r_sc_ecef_m, const Eigen::Vector3d& start_ecef_m) {
+  return r_sc_ecef_m.norm() - start_ecef_m.norm();
+}
+
 /// Geodesic curvature at s (1/m; > 0 turning left, toward n x T).
 double geodesicCurvature_1_m(const RouteCurve& curve, const Ellipsoid& earth, double s_m);
 

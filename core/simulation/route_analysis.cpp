@@ -6,6 +6,7 @@
 
 #include "core/disturbance/disturbance_model.hpp"
 #include "core/earth/constants.hpp"
+#include "core/earth/ellipsoid_normal.hpp"
 #include "core/disturbance/gravity_gradient.hpp"
 #include "core/dynamics/eigen_spec.hpp"
 #include "core/dynamics/reaction_wheels.hpp"
@@ -20,8 +21,7 @@ double maxTraceCurvature_1_m(const Ellipsoid& earth, const std::vector<Eigen::Ve
   double worst = 0.0;
   for (size_t i = 1; i + 1 < p.size(); ++i) {
     const Geodetic g = earth.toGeodetic(p[i]);
-    const Eigen::Vector3d n(std::cos(g.lat_rad) * std::cos(g.lon_rad),
-                            std::cos(g.lat_rad) * std::sin(g.lon_rad), std::sin(g.lat_rad));
+    const Eigen::Vector3d n = ellipsoidNormalEcef(g.lat_rad, g.lon_rad);
     Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
     const double len = 0.5 * (a.norm() + b.norm());
     if (!(len > 1.0)) continue;

@@ -7,13 +7,12 @@
 #include <set>
 
 #include "core/frames/celestial_frames.hpp"
+#include "core/math/angles.hpp"
 #include "core/telemetry/ccsds_xml.hpp"
 #include "core/time/time_scales.hpp"
 
 namespace vizir {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 std::string g17(double x) {
   char buf[40];
@@ -110,9 +109,9 @@ CelestialFrame externalFrame(const std::string& path, const CcsdsField& f) {
   for (const char* lof : {"LVLH", "RTN", "RIC", "RSW", "TNW", "QSW", "NTW", "VNC", "VVLH", "EQW", "LVLH_ROTATING", "LVLH_INERTIAL"})
     if (u == lof)
       kvnError(path, f.line, f.key + " = " + f.value +
-                                 ": an orbit-relative frame (its axes follow the orbit, which an AEM does not carry): not supported");
+                                 ": an orbit-relative frame (its axes follow the orbit, which an AEM does not carry): not supported", DiagnosticCode::UnknownName);
   kvnError(path, f.line, f.key + " = " + f.value +
-                             ": unsupported frame (GCRF, ICRF, EME2000, J2000, MOD, TOD, TEME, GTOD, ITRF, or a spacecraft frame)");
+                             ": unsupported frame (GCRF, ICRF, EME2000, J2000, MOD, TOD, TEME, GTOD, ITRF, or a spacecraft frame)", DiagnosticCode::UnknownName);
 }
 
 SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2, const CcsdsReadOptions& o,
@@ -120,13 +119,13 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
   if (const CcsdsField* c = findField(seg.meta, "CENTER_NAME"))  // first: the reason a Mars file is refused
     checkCenter(m.path, KvnLine{c->line, "", c->key, c->value}, o);
   for (const CcsdsField& f : seg.meta) {
-    if (!kMetaKeys.count(f.key)) kvnError(m.path, f.line, f.key + ": unknown AEM metadata keyword");
+    if (!kMetaKeys.count(f.key)) kvnError(m.path, f.line, f.key + ": unknown AEM metadata keyword", DiagnosticCode::UnknownKey);
     if (v2 && kOnlyV1.count(f.key))
       kvnError(m.path, f.line, f.key + ": not a keyword of ADM version 2 (CCSDS_AEM_VERS = " + m.version.value +
                                    (f.key == "ATTITUDE_DIR" ? "; version 2 data always rotate REF_FRAME_A into REF_FRAME_B)"
-                                                            : "; version 2 names ANGVEL_FRAME)"));
+                                                            : "; version 2 names ANGVEL_FRAME)"), DiagnosticCode::UnknownKey);
     if (!v2 && kOnlyV2.count(f.key))
-      kvnError(m.path, f.line, f.key + ": not a keyword of ADM version 1 (CCSDS_AEM_VERS = " + m.version.value + ")");
+      kvnError(m.path, f.line, f.key + ": not a keyword of ADM version 1 (CCSDS_AEM_VERS = " + m.version.value + ")", DiagnosticCode::UnknownKey);
   }
   for (const char* k : {"OBJECT_NAME", "OBJECT_ID", "REF_FRAME_A", "REF_FRAME_B", "START_TIME", "STOP_TIME"})
     requireMeta(m, seg, k);
@@ -141,11 +140,11 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
   if (a_body == b_body) {
     if (a_body)
       kvnError(m.path, fb.line, "REF_FRAME_B = " + fb.value + ": both frames are spacecraft frames (REF_FRAME_A = " +
-                                    fa.value + "); one must be celestial (EME2000, GCRF, ITRF, ...)");
+                                    fa.value + "); one must be celestial (EME2000, GCRF, ITRF, ...)", DiagnosticCode::UnknownName);
     externalFrame(m.path, fa);  // refuses an unsupported or orbit-relative frame by name
     externalFrame(m.path, fb);
     kvnError(m.path, fb.line, "REF_FRAME_B = " + fb.value + ": neither frame is a spacecraft frame (REF_FRAME_A = " +
-                                  fa.value + "); one must be (SC_BODY_n, INSTRUMENT_n, ...)");
+                                  fa.value + "); one must be (SC_BODY_n, INSTRUMENT_n, ...)", DiagnosticCode::UnknownName);
   }
   s.body_is_b = b_body;
   const CcsdsField& body = b_body ? fb : fa;
@@ -155,7 +154,7 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
   if (!v2) {
     const CcsdsField& d = requireMeta(m, seg, "ATTITUDE_DIR");
     const std::string v = upper(d.value);
-    if (v != "A2B" && v != "B2A") kvnError(m.path, d.line, "ATTITUDE_DIR = " + d.value + ": A2B or B2A expected");
+    if (v != "A2B" && v != "B2A") kvnError(m.path, d.line, "ATTITUDE_DIR = " + d.value + ": A2B or B2A expected", DiagnosticCode::UnknownName);
     s.a2b = v == "A2B";
   }
   // Type and its layout.
@@ -164,11 +163,11 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
     if (normalType(t.value) == at.name) s.type = &at;
   if (!s.type)
     kvnError(m.path, t.line, "ATTITUDE_TYPE = " + t.value + ": unsupported attitude type (QUATERNION[/DERIVATIVE|/RATE|/ANGVEL], "
-                                                            "EULER_ANGLE[/RATE|/DERIVATIVE|/ANGVEL], SPIN[/NUTATION|/NUTATION_MOM])");
+                                                            "EULER_ANGLE[/RATE|/DERIVATIVE|/ANGVEL], SPIN[/NUTATION|/NUTATION_MOM])", DiagnosticCode::UnknownName);
   const CcsdsField* qt = findField(seg.meta, "QUATERNION_TYPE");
   if (qt) {
     const std::string v = upper(qt->value);
-    if (v != "FIRST" && v != "LAST") kvnError(m.path, qt->line, "QUATERNION_TYPE = " + qt->value + ": FIRST or LAST expected");
+    if (v != "FIRST" && v != "LAST") kvnError(m.path, qt->line, "QUATERNION_TYPE = " + qt->value + ": FIRST or LAST expected", DiagnosticCode::UnknownName);
     if (v2 && v == "FIRST")
       kvnError(m.path, qt->line, "QUATERNION_TYPE = FIRST: ADM version 2 puts the scalar last (QC after Q1 Q2 Q3); "
                                  "FIRST belongs to version 1");
@@ -179,7 +178,7 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
     s.scalar_first = false;  // optional for this type in v1; unset it means LAST (as Orekit reads it)
   } else if (s.type->kind == Kind::Quaternion && !seg.named_quaternion) {
     kvnError(m.path, t.line, "QUATERNION_TYPE missing in the metadata (ADM version 1 needs it for ATTITUDE_TYPE = " +
-                                 t.value + ")");
+                                 t.value + ")", DiagnosticCode::MissingKey);
   }
   if (seg.named_quaternion) s.scalar_first = true;  // XML: put scalar first by name
   if (s.type->kind == Kind::Euler) {
@@ -187,7 +186,7 @@ SegmentMeta segmentMeta(const CcsdsMessage& m, const CcsdsSegment& seg, bool v2,
     const auto axes = rotationSequence(r.value);
     if (!axes)
       kvnError(m.path, r.line, "EULER_ROT_SEQ = " + r.value +
-                                   ": not a rotation sequence (three of X, Y, Z or 1, 2, 3, no axis twice in a row)");
+                                   ": not a rotation sequence (three of X, Y, Z or 1, 2, 3, no axis twice in a row)", DiagnosticCode::UnknownName);
     s.axes = *axes;
   }
   return s;
@@ -215,7 +214,7 @@ Telemetry aemTelemetry(const CcsdsMessage& m, const CcsdsReadOptions& options) {
       const std::vector<std::string>& w = row.words;
       if (w.size() != meta.type->columns + 1)
         kvnError(m.path, row.line, "expected an epoch and " + std::to_string(meta.type->columns) + " numbers (ATTITUDE_TYPE " +
-                                       meta.type->name + "), got " + std::to_string(w.size() - 1));
+                                       meta.type->name + "), got " + std::to_string(w.size() - 1), DiagnosticCode::WrongType);
       TelemetrySample s;
       s.t_s = time.seconds(kvnInstant(m.path, row.line, w[0], meta.scale));
       double x[8] = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -227,10 +226,10 @@ Telemetry aemTelemetry(const CcsdsMessage& m, const CcsdsReadOptions& options) {
                                                        : Eigen::Quaterniond(x[3], x[0], x[1], x[2]);
         q = Q.conjugate();  // not normalised here: the cleaning step reports it
       } else if (meta.type->kind == Kind::Euler) {
-        const double a[3] = {x[0] * kDeg, x[1] * kDeg, x[2] * kDeg};
+        const double a[3] = {x[0] * kDegToRad, x[1] * kDegToRad, x[2] * kDegToRad};
         q = eulerFrameTransform(meta.axes, a);
       } else {
-        const double a[3] = {(x[0] + 90.0) * kDeg, (90.0 - x[1]) * kDeg, x[2] * kDeg};
+        const double a[3] = {(x[0] + 90.0) * kDegToRad, (90.0 - x[1]) * kDegToRad, x[2] * kDegToRad};
         q = eulerFrameTransform({2, 0, 2}, a);
       }
       const Eigen::Quaterniond q_b_from_a = meta.a2b ? q : q.conjugate();
@@ -244,9 +243,9 @@ Telemetry aemTelemetry(const CcsdsMessage& m, const CcsdsReadOptions& options) {
       s.attitude_frame = frame_index;
       tm.samples.push_back(s);
     }
-    if (seg.data.empty()) kvnError(m.path, seg.line, "the segment has no attitude lines");
+    if (seg.data.empty()) kvnError(m.path, seg.line, "the segment has no attitude lines", DiagnosticCode::Syntax);
   }
-  if (tm.samples.empty()) kvnError(m.path, m.last_line, "no attitude lines");
+  if (tm.samples.empty()) kvnError(m.path, m.last_line, "no attitude lines", DiagnosticCode::Syntax);
   tm.epoch_utc = options.epoch_utc ? options.epoch_utc : time.epochUtc();
   return tm;
 }

@@ -22,7 +22,6 @@ namespace vizir::ui {
 namespace {
 
 constexpr double kDragThreshold_px = 3.0;
-constexpr double kNewTrackDuration_s = 60.0;
 
 LatLonDeg toLatLon(const GeoDeg& g) { return {g.lat_deg, g.lon_deg}; }
 
@@ -83,7 +82,7 @@ QString MapRouteEditor::hint() const {
   switch (*drawKind_) {
     case RouteKind::Track:
       return tr("Track: click the map to add a %1 s track route at the timeline's time · %2")
-          .arg(kNewTrackDuration_s).arg(esc);
+          .arg(kDefaultTrackDuration_s).arg(esc);
     case RouteKind::Stereo:
       return tr("Stereo: click a target to add a stereo pair of it · %1").arg(esc);
     default: break;
@@ -142,7 +141,7 @@ void MapRouteEditor::addPoint(const LatLonDeg& p) {
                            ? newStart_s_
                            : model_->drawnRouteStart(r, {p}).value_or(model_->snapStart({p}, r.height_m, newStart_s_));
   r.start_s = std::max(0.0, std::round(start));
-  if (kind == RouteKind::Track) r.duration_s = kNewTrackDuration_s;
+  if (kind == RouteKind::Track) r.duration_s = kDefaultTrackDuration_s;
   setRoutePoints(r, {p});
   auto* cmd = new AddRouteCommand(doc_, r);
   const int k = cmd->index();

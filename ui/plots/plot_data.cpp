@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/angles.hpp"
 #include "ui/plots/sim_plot_data.hpp"
 
 namespace vizir::ui {
-namespace {
-constexpr double kDeg = 180.0 / M_PI;
-}
-
 QString PlotData::toCsv() const {
   QStringList header{QStringLiteral("t_s")};
   for (const auto& g : groups)
@@ -47,10 +44,10 @@ PlotData samplePlotData(const ComputeResult& result, int route, double step_s) {
     const double t = std::min(o.t1_s, o.t0_s + i * step_s);
     const GuidanceSample s = o.sampleAt(t);
     d.t_s.push_back(t);
-    const double v[] = {s.angles.roll_rad * kDeg, s.angles.pitch_rad * kDeg, s.angles.yaw_rad * kDeg,
-                        s.w_cam_eci_rad_s.x() * kDeg, s.w_cam_eci_rad_s.y() * kDeg, s.w_cam_eci_rad_s.z() * kDeg,
-                        s.eps_cam_eci_rad_s2.x() * kDeg, s.eps_cam_eci_rad_s2.y() * kDeg,
-                        s.eps_cam_eci_rad_s2.z() * kDeg,
+    const double v[] = {s.angles.roll_rad * kRadToDeg, s.angles.pitch_rad * kRadToDeg, s.angles.yaw_rad * kRadToDeg,
+                        s.w_cam_eci_rad_s.x() * kRadToDeg, s.w_cam_eci_rad_s.y() * kRadToDeg, s.w_cam_eci_rad_s.z() * kRadToDeg,
+                        s.eps_cam_eci_rad_s2.x() * kRadToDeg, s.eps_cam_eci_rad_s2.y() * kRadToDeg,
+                        s.eps_cam_eci_rad_s2.z() * kRadToDeg,
                         s.residual_centre.vx_m_s * 1e3, s.residual_centre.vz_m_s * 1e3,
                         s.residual_left.vx_m_s * 1e3, s.residual_left.vz_m_s * 1e3,
                         s.residual_right.vx_m_s * 1e3, s.residual_right.vz_m_s * 1e3};

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/angles.hpp"
+
 namespace vizir::ui {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-constexpr double kArcsec = kDeg * 3600.0;
+constexpr double kArcsec = kRadToDeg * 3600.0;
 
 PlotSeries bound(const char* name, double value, bool mirrored) {
   PlotSeries s{QString::fromLatin1(name), {}, true, mirrored};
@@ -57,7 +58,7 @@ void appendSimulationGroups(PlotData& d, const Mission& mission, const RouteSimu
   PlotGroup attitude{QStringLiteral("Attitude error"), QStringLiteral("arcsec"), series({"attitude_error_arcsec"})};
   attitude.series.push_back(bound("bound_attitude_error_arcsec", a.bounds.attitudeNorm_rad() * kArcsec, false));
   PlotGroup rate{QStringLiteral("Rate error"), QStringLiteral("deg/s"), series({"rate_error_deg_s"})};
-  rate.series.push_back(bound("bound_rate_error_deg_s", a.bounds.rateNorm_rad_s() * kDeg, false));
+  rate.series.push_back(bound("bound_rate_error_deg_s", a.bounds.rateNorm_rad_s() * kRadToDeg, false));
 
   for (double t : d.t_s) {
     const SimRow& r = sim.rows[nearestSimRow(sim, t)];
@@ -71,7 +72,7 @@ void appendSimulationGroups(PlotData& d, const Mission& mission, const RouteSimu
                         r.imv_error_left.vz_m_s,   r.imv_error_right.vx_m_s, r.imv_error_right.vz_m_s};
     for (int i = 0; i < 6; ++i) imv.series[i].values.push_back(e[i] * 1e3);
     attitude.series[0].values.push_back(l.attitude_error_rad * kArcsec);
-    rate.series[0].values.push_back(l.rate_error_rad_s * kDeg);
+    rate.series[0].values.push_back(l.rate_error_rad_s * kRadToDeg);
   }
   for (PlotGroup* g : {&torques, &momentum, &pointing, &imv, &attitude, &rate}) {
     for (PlotSeries& s : g->series)

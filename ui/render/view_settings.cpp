@@ -3,11 +3,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-namespace vizir::render {
-namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-}
+#include "core/math/angles.hpp"
 
+namespace vizir::render {
 std::optional<ViewKind> viewKindFromString(const std::string& s) {
   if (s == "orbit") return ViewKind::Orbit;
   if (s == "chase") return ViewKind::Chase;
@@ -34,9 +32,9 @@ CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
   const Eigen::Vector3d along = h.cross(r);
   switch (view.kind) {
     case ViewKind::Orbit: {  // Earth-centred: behind the satellite's radius, raised off the plane
-      const Eigen::AngleAxisd az(view.azimuth_deg * kDeg, h);
-      const Eigen::Vector3d dir = az * (std::cos(view.elevation_deg * kDeg) * r +
-                                        std::sin(view.elevation_deg * kDeg) * h);
+      const Eigen::AngleAxisd az(view.azimuth_deg * kDegToRad, h);
+      const Eigen::Vector3d dir = az * (std::cos(view.elevation_deg * kDegToRad) * r +
+                                        std::sin(view.elevation_deg * kDegToRad) * h);
       c.eye_m = dir * view.distance_m;
       c.centre_m = Eigen::Vector3d::Zero();
       // North up on the screen (the Earth's axis), unless looking along it: then the orbit normal.
@@ -45,10 +43,10 @@ CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
       break;
     }
     case ViewKind::Chase: {  // behind and above the satellite, looking at it
-      const Eigen::AngleAxisd az(view.azimuth_deg * kDeg, r);
+      const Eigen::AngleAxisd az(view.azimuth_deg * kDegToRad, r);
       const double d = view.distance_m;
-      const Eigen::Vector3d back = az * (-std::cos(view.elevation_deg * kDeg) * along +
-                                         std::sin(view.elevation_deg * kDeg) * r);
+      const Eigen::Vector3d back = az * (-std::cos(view.elevation_deg * kDegToRad) * along +
+                                         std::sin(view.elevation_deg * kDegToRad) * r);
       c.eye_m = s.sat_r_eci_m + back * d;
       c.centre_m = s.sat_r_eci_m;
       c.up = r;
@@ -77,7 +75,7 @@ CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
 
 double CameraSetup::verticalFov_deg(double aspect) const {
   if (aspect >= 1.0) return fov_deg;
-  return 2.0 * std::atan(std::tan(0.5 * fov_deg * kDeg) / aspect) / kDeg;
+  return 2.0 * std::atan(std::tan(0.5 * fov_deg * kDegToRad) / aspect) / kDegToRad;
 }
 
 std::optional<Eigen::Vector2d> CameraSetup::project(const Eigen::Vector3d& p, int width,
@@ -89,7 +87,7 @@ std::optional<Eigen::Vector2d> CameraSetup::project(const Eigen::Vector3d& p, in
   const double depth = d.dot(f);
   if (depth <= 0) return std::nullopt;
   const double aspect = double(width) / height;
-  const double t = std::tan(0.5 * verticalFov_deg(aspect) * kDeg);
+  const double t = std::tan(0.5 * verticalFov_deg(aspect) * kDegToRad);
   const double ndc_x = d.dot(right) / depth / (t * aspect), ndc_y = d.dot(u) / depth / t;
   return Eigen::Vector2d(0.5 * (ndc_x + 1.0) * width, 0.5 * (1.0 - ndc_y) * height);
 }

@@ -1,5 +1,5 @@
-// The scenario file's names of the Mission enums ("sun_synchronous", "route_following"), for
-// display. Labels only: the JSON reader/writer in core stays the authority on the file format.
+// The scenario file's names of the Mission enums ("sun_synchronous", "route_following") as
+// QStrings, for display: core/mission/mission_names (the file format's one table) converted.
 #pragma once
 
 #include <QString>

@@ -9,7 +9,6 @@
 // the state exactly (no sensor model).
 #pragma once
 
-#include <atomic>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -26,6 +25,7 @@
 #include "core/dynamics/reaction_wheels.hpp"
 #include "core/dynamics/rigid_body.hpp"
 #include "core/mission/mission.hpp"
+#include "core/util/progress.hpp"
 
 namespace vizir {
 
@@ -52,9 +52,10 @@ struct ClosedLoopOptions {
   std::optional<bool> gravity_gradient_estimate;
   double wheel_friction_1_s = 0.0;        ///< viscous friction of every wheel (1/s)
   double atmosphere_density_scale = 1.0;  ///< multiplies the model density (Monte Carlo)
-  std::function<void(double fraction_done)> progress;
+  /// Reported every 1% of the periods (stage "closed loop"); its cancel flag is looked at every
+  /// control period, and run() throws Cancelled when it is set.
+  Progress progress;
   std::function<void(const ControlInstant&)> on_control_instant;  ///< every control instant
-  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct ClosedLoopSample {
@@ -88,7 +89,6 @@ struct ClosedLoopSummary {
 struct ClosedLoopResult {
   std::vector<ClosedLoopSample> samples;
   ClosedLoopSummary summary;
-  bool cancelled = false;
 };
 
 class ClosedLoop {
@@ -101,7 +101,8 @@ class ClosedLoop {
              ReferenceAttitudeFn reference, OrbitEnvironmentFn environment,
              const ClosedLoopOptions& options = {});
 
-  /// Simulates [t0_s, t1_s]; samples at t0 + k output_step and at t1.
+  /// Simulates [t0_s, t1_s]; samples at t0 + k output_step and at t1. Throws Cancelled when the
+  /// options' progress is cancelled.
   ClosedLoopResult run(double t0_s, double t1_s) const;
 
   const Eigen::Matrix3d& inertia_truth_kg_m2() const { return body_.inertia_kg_m2(); }

@@ -21,8 +21,6 @@
 namespace vizir {
 namespace {
 
-constexpr double kDefaultTrackDuration_s = 60.0;
-
 std::string routeLabel(const Mission& m, int k) {
   const std::string& name = m.routes[k].name;
   return "/routes/" + std::to_string(k) + (name.empty() ? "" : " ('" + name + "')");
@@ -98,20 +96,16 @@ RouteGuidance buildRoute(const Mission& m, const GuidanceEnvironment& env, int k
                                                  b.lon_deg * kDegToRad, spec.height_m);
     const double max_duration = spec.duration_s.value_or(1e9);
     const double off_nadir = m.spacecraft.max_off_nadir_deg * kDegToRad;
-    std::shared_ptr<RouteFollowingLaw> law;
-    if (spec.law == LawKind::Optimal)
-      law = std::make_shared<OptimalPathLaw>(env, *curve, rg.t0_s, max_duration, off_nadir,
-                                             spec.reference_array, spec.height_m);
-    else
-      law = std::make_shared<RouteFollowingLaw>(env, *curve, rg.t0_s, max_duration, off_nadir);
-    rg.t1_s = law->endTime_s();
+    const PathLaw law = makePathLaw(env, *curve, rg.t0_s, max_duration, off_nadir, spec.law,
+                                    spec.reference_array, spec.height_m);
+    rg.t1_s = law.pointing->endTime_s();
     if (spec.duration_s && *spec.duration_s > rg.t1_s - rg.t0_s + 1e-6)
       throw InputError("duration_s " + std::to_string(*spec.duration_s) +
                        " s is longer than the route, which is imaged in " +
                        std::to_string(rg.t1_s - rg.t0_s) + " s");
     rg.curve = curve;
     rg.height_m = spec.height_m;
-    rg.law = law;
+    rg.law = law.law;
   }
   rg.track = sampleLaw(*rg.law, rg.t0_s, rg.t1_s, node_step_s);
   return rg;
@@ -223,8 +217,8 @@ GuidanceSample GuidancePlan::sample(const RouteGuidance& route, double t_s) cons
   const Eigen::Vector3d bore_ecef = R_cam_from_ecef.row(2).transpose();
   out.off_nadir_rad = std::acos(std::clamp(-bore_ecef.dot(sc.ecef.r_m.normalized()), -1.0, 1.0));
   if (route.curve) {
-    const auto* rf = dynamic_cast<const RouteFollowingLaw*>(route.law.get());
-    const Eigen::Vector3d p = route.curve->point_ecef_m(rf ? rf->arcLengthAt(t) : 0.0);
+    const std::optional<GroundTarget> aim = route.law->target(t);
+    const Eigen::Vector3d p = aim ? aim->point_ecef_m : route.curve->point_ecef_m(0.0);
     out.target = earth.toGeodetic(p);
     out.range_m = (p - sc.ecef.r_m).norm();
   } else {

@@ -35,16 +35,13 @@ RouteGuidance buildPathSegment(const SegmentContext& ctx, int route_index,
   const double off_nadir = ctx.mission.spacecraft.max_off_nadir_deg * kDegToRad;
   // route_following (000 §2) or optimal: the same centre line and speed, the yaw minimising
   // the reference array's edge residuals (002 eq 5.1).
-  std::shared_ptr<RouteFollowingLaw> law =
-      spec.law == LawKind::Optimal
-          ? std::make_shared<OptimalPathLaw>(ctx.env, *curve, t0_s, max_duration_s, off_nadir,
-                                             spec.reference_array, curve->height_m())
-          : std::make_shared<RouteFollowingLaw>(ctx.env, *curve, t0_s, max_duration_s, off_nadir);
-  rg.t1_s = law->endTime_s();
+  const PathLaw law = makePathLaw(ctx.env, *curve, t0_s, max_duration_s, off_nadir, spec.law,
+                                  spec.reference_array, curve->height_m());
+  rg.t1_s = law.pointing->endTime_s();
   rg.curve = curve;
   rg.height_m = curve->height_m();
-  rg.law = law;
-  rg.track = sampleLaw(*law, rg.t0_s, rg.t1_s, ctx.node_step_s);
+  rg.law = law.law;
+  rg.track = sampleLaw(*law.law, rg.t0_s, rg.t1_s, ctx.node_step_s);
   return rg;
 }
 
@@ -120,8 +117,7 @@ std::vector<RouteGuidance> buildCurve(const SegmentContext& ctx, int k) {
   const Mission& m = ctx.mission;
   auto curve = SplineRoute::fromDegrees(ctx.env.ellipsoid(), spec.points_deg, spec.height_m);
   // 000 eq 12, with rho the spacecraft's height over the route's start (its nearest sight).
-  const SpacecraftSample sc = ctx.env.at(spec.start_s);
-  const double rho = sc.ecef.r_m.norm() - curve->point_ecef_m(0.0).norm();
+  const double rho = curvatureRange_m(ctx.env.at(spec.start_s).ecef.r_m, curve->point_ecef_m(0.0));
   const double limit = routeCurvatureLimit_1_m(m.camera.focal_length_m,
                                                m.camera.image_speed_mm_s * 1e-3, rho,
                                                ctx.limits.max_torque_N_m, ctx.limits.inertia_kg_m2);

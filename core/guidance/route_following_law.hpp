@@ -30,6 +30,8 @@ class RouteFollowingLaw : public AttitudeLaw {
   Eigen::Quaterniond q_cam_from_ecef(double t_s) const override;
   double validFrom_s() const override { return t_first_; }
   double validTo_s() const override { return t_first_ + step_s_ * (s_nodes_.size() - 1); }
+  /// The route point r_p(s(t)) on the boresight, with its arc length.
+  std::optional<GroundTarget> target(double t_s) const override;
   /// Time at which the route's end is imaged (or the duration cut), s.
   double endTime_s() const { return t_end_; }
   /// Route parameter (arc length) at t.

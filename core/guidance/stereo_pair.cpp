@@ -72,11 +72,10 @@ std::vector<RouteGuidance> buildStereoPair(const SegmentContext& ctx, int k,
     RouteGuidance seg;
     for (int it = 0; it < 6; ++it) {
       seg = buildPathSegment(ctx, k, curve, t0, 1e9);
-      const auto* law = dynamic_cast<const RouteFollowingLaw*>(seg.law.get());
       double a = seg.t0_s, b = seg.t1_s;
       for (int i = 0; i < 60; ++i) {
         const double mid = 0.5 * (a + b);
-        (law->arcLengthAt(mid) < 0.5 * curve->length_m() ? a : b) = mid;
+        (*seg.law->target(mid)->arc_length_m < 0.5 * curve->length_m() ? a : b) = mid;
       }
       *t_target = 0.5 * (a + b);
       if (std::abs(*t_target - t_look) < 1e-6) break;

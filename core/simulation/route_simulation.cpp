@@ -166,10 +166,10 @@ std::vector<RouteSimulation> simulateStretches(const Mission& mission, const Gui
   const std::string stage = stretches.size() == 1 && !out[0].slew()
                                 ? "simulation of route " + std::to_string(out[0].route_index)
                                 : std::string("simulation");
-  lo.progress = [&](double f) {
+  lo.progress.report = [&](double f, const std::string&) {
     if (progress.report) progress.report(0.9 * f, stage);
   };
-  lo.cancel = progress.cancel;
+  lo.progress.cancel = progress.cancel;
   lo.on_control_instant = [&](const ControlInstant& c) {
     size_t i = stretchIndexAt(stretches, c.t_s);
     SimFigures& f = out[i].figures;
@@ -187,7 +187,6 @@ std::vector<RouteSimulation> simulateStretches(const Mission& mission, const Gui
   const ClosedLoop loop(mission.spacecraft, mission.controller, mission.disturbances, mission.simulation,
                         planReference(plan, stretches, q_cam_from_body), planEnvironment(plan), lo);
   const ClosedLoopResult result = loop.run(stretches.front()->t0_s, stretches.back()->t1_s);
-  if (result.cancelled) throw Cancelled();
 
   const Ellipsoid& earth = plan.environment().ellipsoid();
   const GeographicLib::Geodesic geodesic(earth.a_m(), earth.f());

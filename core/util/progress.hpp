@@ -1,5 +1,7 @@
 // Progress reporting and cancellation for long computations, passed in as parameters (no
-// globals): the CLI prints progress on a terminal, the GUI worker forwards it by signal.
+// globals): the CLI prints progress on a terminal, the GUI worker forwards it by signal. The one
+// way a computation is cancelled: it sees the flag and throws Cancelled (nothing half-built is
+// returned).
 #pragma once
 
 #include <atomic>
@@ -19,9 +21,14 @@ struct Progress {
   std::function<void(double fraction, const std::string& stage)> report;
   const std::atomic<bool>* cancel = nullptr;
 
+  /// Throws Cancelled if the flag is set (a check between reports).
+  void throwIfCancelled() const {
+    if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled();
+  }
+
   /// Reports and throws Cancelled if the flag is set.
   void operator()(double fraction, const std::string& stage) const {
-    if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled();
+    throwIfCancelled();
     if (report) report(fraction, stage);
   }
 };

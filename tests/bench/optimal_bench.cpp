@@ -62,11 +62,9 @@ void BM_PathSample(benchmark::State& state) {
   const GeodesicRoute curve(env.ellipsoid(), r.points_deg[0].lat_deg * kDegToRad,
                             r.points_deg[0].lon_deg * kDegToRad, r.points_deg[1].lat_deg * kDegToRad,
                             r.points_deg[1].lon_deg * kDegToRad, 0.0);
-  std::unique_ptr<RouteFollowingLaw> law;
-  if (state.range(0))
-    law = std::make_unique<OptimalPathLaw>(env, curve, r.start_s, 60.0, 1.0, 1, 0.0);
-  else
-    law = std::make_unique<RouteFollowingLaw>(env, curve, r.start_s, 60.0, 1.0);
+  const std::shared_ptr<const AttitudeLaw> law =
+      makePathLaw(env, curve, r.start_s, 60.0, 1.0, state.range(0) ? LawKind::Optimal : LawKind::RouteFollowing, 1, 0.0)
+          .law;
   double t = r.start_s + 0.013;
   for (auto _ : state) {
     benchmark::DoNotOptimize(law->q_cam_from_ecef(t));

@@ -6,13 +6,13 @@
 #include <limits>
 
 #include "core/guidance/optimal/edge_optimum.hpp"
+#include "core/math/finite_difference.hpp"
+#include "core/math/angles.hpp"
 #include "core/math/minimize_1d.hpp"
 #include "core/math/quaternion_kinematics.hpp"
 
 namespace vizir {
 namespace {
-
-constexpr double kDeg = 3.141592653589793 / 180.0;
 
 Eigen::Quaterniond yawed(double delta, const Eigen::Quaterniond& q) {
   return (Eigen::Quaterniond(Eigen::AngleAxisd(-delta, Eigen::Vector3d::UnitZ())) * q).normalized();
@@ -36,10 +36,10 @@ std::vector<double> splineMoments(const std::vector<double>& y, double h) {
 
 }  // namespace
 
-OptimalPathLaw::OptimalPathLaw(const GuidanceEnvironment& env, const RouteCurve& curve,
-                               double t0_s, double max_duration_s, double max_off_nadir_rad,
-                               int reference_array, double height_m, double step_s)
-    : RouteFollowingLaw(env, curve, t0_s, max_duration_s, max_off_nadir_rad, step_s) {
+OptimalPathLaw::OptimalPathLaw(std::shared_ptr<const AttitudeLaw> pointing,
+                               const GuidanceEnvironment& env, int reference_array,
+                               double height_m, double step_s)
+    : pointing_(std::move(pointing)) {
   node_t0_ = validFrom_s();
   node_step_ = step_s;
   const int n = static_cast<int>(std::floor((validTo_s() - node_t0_) / node_step_)) + 1;
@@ -51,13 +51,13 @@ OptimalPathLaw::OptimalPathLaw(const GuidanceEnvironment& env, const RouteCurve&
                         reference_array, height_m};
     // The route frame and its rate (relative to ECEF, camera axes) from a 4th-order stencil.
     const double h = 0.01;
-    const Eigen::Quaterniond q0 = RouteFollowingLaw::q_cam_from_ecef(t);
+    const Eigen::Quaterniond q0 = pointing_->q_cam_from_ecef(t);
     const Eigen::Vector4d w0 = toWxyz(q0);
     auto at = [&](double dt) {
-      Eigen::Vector4d q = toWxyz(RouteFollowingLaw::q_cam_from_ecef(t + dt));
+      Eigen::Vector4d q = toWxyz(pointing_->q_cam_from_ecef(t + dt));
       return q.dot(w0) < 0 ? Eigen::Vector4d(-q) : q;
     };
-    const Eigen::Vector4d dq = (at(-2 * h) - 8.0 * at(-h) + 8.0 * at(h) - at(2 * h)) / (12.0 * h);
+    const Eigen::Vector4d dq = centralFirstDerivative(at(-2 * h), at(-h), at(h), at(2 * h), h);
     const Eigen::Vector3d w_route = angularVelocityFromQuatRate(w0, dq);
     auto J = [&](double delta) {
       const Eigen::Quaterniond q = yawed(delta, q0);
@@ -68,10 +68,10 @@ OptimalPathLaw::OptimalPathLaw(const GuidanceEnvironment& env, const RouteCurve&
     if (k == 0) {
       double best = 0.0, best_j = J(0.0);
       for (double d = -45.0; d <= 45.0; d += 1.0)
-        if (const double j = J(d * kDeg); j < best_j) best = d * kDeg, best_j = j;
+        if (const double j = J(d * kDegToRad); j < best_j) best = d * kDegToRad, best_j = j;
       prev = best;
     }
-    prev = localMinimum(J, prev, 0.2 * kDeg, 10 * kDeg, 1e-10).x;
+    prev = localMinimum(J, prev, 0.2 * kDegToRad, 10 * kDegToRad, 1e-10).x;
     yaw_.push_back(prev);
   }
   m_ = splineMoments(yaw_, node_step_);
@@ -87,7 +87,18 @@ double OptimalPathLaw::yawAt(double t_s) const {
 }
 
 Eigen::Quaterniond OptimalPathLaw::q_cam_from_ecef(double t_s) const {
-  return yawed(yawAt(t_s), RouteFollowingLaw::q_cam_from_ecef(t_s));
+  return yawed(yawAt(t_s), pointing_->q_cam_from_ecef(t_s));
+}
+
+PathLaw makePathLaw(const GuidanceEnvironment& env, const RouteCurve& curve, double t0_s,
+                    double max_duration_s, double max_off_nadir_rad, LawKind kind,
+                    int reference_array, double height_m) {
+  PathLaw out;
+  out.pointing = std::make_shared<RouteFollowingLaw>(env, curve, t0_s, max_duration_s, max_off_nadir_rad);
+  out.law = kind == LawKind::Optimal
+                ? std::make_shared<OptimalPathLaw>(out.pointing, env, reference_array, height_m)
+                : std::static_pointer_cast<const AttitudeLaw>(out.pointing);
+  return out;
 }
 
 }  // namespace vizir

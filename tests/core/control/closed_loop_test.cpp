@@ -238,7 +238,7 @@ TEST(ClosedLoop, ProgressCancelAndOutputStep) {
   int calls = 0;
   ClosedLoopOptions o;
   o.output_step_s = 1.0;
-  o.progress = [&](double f) {
+  o.progress.report = [&](double f, const std::string&) {
     EXPECT_GE(f, last);
     last = f;
     ++calls;
@@ -254,15 +254,17 @@ TEST(ClosedLoop, ProgressCancelAndOutputStep) {
   EXPECT_EQ(r.summary.integration_steps, 1005);
 
   ClosedLoopOptions oc;
-  oc.cancel = &cancel;
-  oc.progress = [&](double f) {
+  oc.progress.cancel = &cancel;
+  double reached = 0.0;
+  oc.progress.report = [&](double f, const std::string&) {
+    reached = f;
     if (f > 0.5) cancel = true;
   };
   const ClosedLoop loop2(s.spacecraft, s.controller, s.disturbances, s.simulation, test::constant_reference(),
                          test::circular_orbit(), oc);
-  const ClosedLoopResult rc = loop2.run(0.0, 100.0);
-  EXPECT_TRUE(rc.cancelled);
-  EXPECT_LT(rc.samples.back().t_s, 60.0);
+  EXPECT_THROW(loop2.run(0.0, 100.0), Cancelled);  // the one way a computation stops
+  EXPECT_GT(reached, 0.5);
+  EXPECT_LT(reached, 0.6);  // it stopped at the next control period, not at the end
 }
 
 }  // namespace

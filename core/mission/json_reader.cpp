@@ -7,6 +7,17 @@
 
 namespace vizir::mission_detail {
 
+Diagnostic toDiagnostic(const std::string& file_label, const Diagnostics::Entry& e) {
+  Diagnostic d;
+  d.code = e.code;
+  d.file = file_label;
+  d.pointer = e.path;
+  d.whole_file = e.whole_file;
+  d.keyword = lastKeyOf(e.path);
+  d.text = e.message;
+  return d;
+}
+
 std::string formatMessage(const std::string& file_label, const Diagnostics::Entry& e) {
   if (e.whole_file) return file_label + ": " + e.message;
   return file_label + ": " + (e.path.empty() ? std::string("/") : e.path) + ": " + e.message;
@@ -88,12 +99,12 @@ std::string closestKey(const std::string& key, const std::vector<std::string>& c
 
 bool readNumber(const Json& v, const std::string& path, Diagnostics& d, double& out) {
   if (!v.is_number()) {
-    d.add(path, "expected a number, got " + describeType(v));
+    d.add(path, "expected a number, got " + describeType(v), DiagnosticCode::WrongType);
     return false;
   }
   const double x = v.get<double>();
   if (!std::isfinite(x)) {  // the parser rejects overflow already; kept for safety
-    d.add(path, "number is not finite");
+    d.add(path, "number is not finite", DiagnosticCode::NotFinite);
     return false;
   }
   out = x;
@@ -105,7 +116,7 @@ bool readInteger(const Json& v, const std::string& path, Diagnostics& d, int& ou
     if (v.is_number_unsigned() ? v.get<std::uint64_t>() > std::uint64_t(INT32_MAX)
                                : (v.get<std::int64_t>() > INT32_MAX ||
                                   v.get<std::int64_t>() < INT32_MIN)) {
-      d.add(path, "integer " + v.dump() + " is out of range");
+      d.add(path, "integer " + v.dump() + " is out of range", DiagnosticCode::OutOfRange);
       return false;
     }
     out = v.get<int>();
@@ -117,16 +128,16 @@ bool readInteger(const Json& v, const std::string& path, Diagnostics& d, int& ou
       out = static_cast<int>(x);
       return true;
     }
-    d.add(path, "expected an integer, got " + numberText(x));
+    d.add(path, "expected an integer, got " + numberText(x), DiagnosticCode::WrongType);
     return false;
   }
-  d.add(path, "expected an integer, got " + describeType(v));
+  d.add(path, "expected an integer, got " + describeType(v), DiagnosticCode::WrongType);
   return false;
 }
 
 bool readBool(const Json& v, const std::string& path, Diagnostics& d, bool& out) {
   if (!v.is_boolean()) {
-    d.add(path, "expected true or false, got " + describeType(v));
+    d.add(path, "expected true or false, got " + describeType(v), DiagnosticCode::WrongType);
     return false;
   }
   out = v.get<bool>();
@@ -135,7 +146,7 @@ bool readBool(const Json& v, const std::string& path, Diagnostics& d, bool& out)
 
 bool readString(const Json& v, const std::string& path, Diagnostics& d, std::string& out) {
   if (!v.is_string()) {
-    d.add(path, "expected a string, got " + describeType(v));
+    d.add(path, "expected a string, got " + describeType(v), DiagnosticCode::WrongType);
     return false;
   }
   out = v.get<std::string>();
@@ -147,7 +158,7 @@ bool readMatrix3(const Json& v, const std::string& path, Diagnostics& d,
   if (!v.is_array() || v.size() != 3) {
     d.add(path, "expected a 3x3 matrix (three rows of three numbers), got " +
                     (v.is_array() ? "an array of " + std::to_string(v.size()) + " elements"
-                                  : describeType(v)));
+                                  : describeType(v)), DiagnosticCode::WrongType);
     return false;
   }
   std::array<std::array<double, 3>, 3> tmp{};
@@ -160,7 +171,7 @@ bool readMatrix3(const Json& v, const std::string& path, Diagnostics& d,
 ObjectReader::ObjectReader(const Json* v, std::string path, Diagnostics& d)
     : path_(std::move(path)), d_(d) {
   if (v && !v->is_object()) {
-    d_.add(path_, "expected an object, got " + describeType(*v));
+    d_.add(path_, "expected an object, got " + describeType(*v), DiagnosticCode::WrongType);
     v = nullptr;
   }
   obj_ = v;
@@ -179,7 +190,8 @@ const Json* ObjectReader::get(const char* key) {
 
 const Json* ObjectReader::require(const char* key) {
   const Json* v = get(key);
-  if (!v && obj_) d_.add(pathOf(key), std::string("required key \"") + key + "\" is missing");
+  if (!v && obj_)
+    d_.add(pathOf(key), std::string("required key \"") + key + "\" is missing", DiagnosticCode::MissingKey);
   return v;
 }
 

@@ -14,26 +14,35 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/diagnostic.hpp"
+
 namespace vizir::mission_detail {
 
 using Json = nlohmann::ordered_json;
 
-/// Problems found, each with its JSON pointer ("" is the whole document) and its text.
+/// Problems found, each with its JSON pointer ("" is the whole document), its code and its text.
 struct Diagnostics {
   struct Entry {
     std::string path;
     std::string message;
     bool whole_file = false;  ///< no JSON path (syntax error, empty file): "file: message"
+    DiagnosticCode code = DiagnosticCode::Rule;
   };
   std::vector<Entry> entries;
   /// Paths whose values are not the user's (unreadable): no value rule is applied under them.
   std::vector<std::string> quiet_paths;
-  void add(const std::string& path, const std::string& message) {
-    entries.push_back({path, message});
+  void add(const std::string& path, const std::string& message,
+           DiagnosticCode code = DiagnosticCode::Rule) {
+    entries.push_back({path, message, false, code});
   }
   void quiet(const std::string& path) { quiet_paths.push_back(path); }
-  void addFile(const std::string& message) { entries.push_back({"", message, true}); }
+  void addFile(const std::string& message, DiagnosticCode code = DiagnosticCode::Syntax) {
+    entries.push_back({"", message, true, code});
+  }
 };
+
+/// The entry as data, in the file `file_label`.
+Diagnostic toDiagnostic(const std::string& file_label, const Diagnostics::Entry& e);
 
 /// "file: /path: message" (the root shows as "/"), or "file: message" for a whole-file entry.
 std::string formatMessage(const std::string& file_label, const Diagnostics::Entry& e);
@@ -117,7 +126,8 @@ bool readNumbers(const Json& v, const std::string& path, Diagnostics& d,
   if (!v.is_array() || v.size() != N) {
     d.add(path, "expected an array of " + std::to_string(N) + " numbers, got " +
                     (v.is_array() ? "an array of " + std::to_string(v.size()) + " elements"
-                                  : describeType(v)));
+                                  : describeType(v)),
+          DiagnosticCode::WrongType);
     return false;
   }
   std::array<double, N> tmp{};
@@ -136,12 +146,13 @@ void ObjectReader::finish(Foreign foreign) {
     if (known_.count(key)) continue;
     const std::string specific = foreign(key);
     if (!specific.empty()) {
-      d_.add(childPath(path_, key), specific);
+      d_.add(childPath(path_, key), specific, DiagnosticCode::ForeignKey);
       continue;
     }
     const std::string guess = closestKey(key, candidates);
     d_.add(childPath(path_, key),
-           guess.empty() ? "unknown key" : "unknown key (did you mean " + guess + "?)");
+           guess.empty() ? "unknown key" : "unknown key (did you mean " + guess + "?)",
+           DiagnosticCode::UnknownKey);
   }
 }
 

@@ -7,17 +7,23 @@
 #include <vector>
 
 #include "core/mission/mission.hpp"
+#include "core/util/diagnostic.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
 
-/// All problems found in one scenario, each a full "file: /path: message" line.
+/// All problems found in one scenario: as data (code, file, pointer, keyword, text), and each as
+/// its full "file: /path: message" line.
 class ScenarioError : public InputError {
  public:
-  explicit ScenarioError(std::vector<std::string> messages);
+  explicit ScenarioError(std::vector<Diagnostic> diagnostics);
+  /// Whole-file problems already worded as a line (unreadable file): code File.
+  explicit ScenarioError(const std::vector<std::string>& messages);
   const std::vector<std::string>& messages() const { return messages_; }
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
  private:
+  std::vector<Diagnostic> diagnostics_;
   std::vector<std::string> messages_;
 };
 
@@ -44,5 +50,7 @@ void saveMission(const Mission& m, const std::string& path);
 /// Validates a Mission built in memory (the GUI's edits) with the same rules and messages as
 /// parseMission; returns the messages (empty when valid).
 std::vector<std::string> validateMission(const Mission& m, const std::string& file_label);
+/// The same problems as data.
+std::vector<Diagnostic> validateMissionDiagnostics(const Mission& m, const std::string& file_label);
 
 }  // namespace vizir

@@ -71,7 +71,7 @@ const KeyList& orbitKeys(OrbitKind k) {
 
 void parsePerturbations(const Json& v, const std::string& path, Diagnostics& d, bool& j2) {
   if (!v.is_array()) {
-    d.add(path, "expected an array of strings (\"j2\"), got " + describeType(v));
+    d.add(path, "expected an array of strings (\"j2\"), got " + describeType(v), DiagnosticCode::WrongType);
     return;
   }
   bool have_j2 = false, ok = true;
@@ -81,10 +81,10 @@ void parsePerturbations(const Json& v, const std::string& path, Diagnostics& d, 
     if (!readString(v[i], p, d, s)) {
       ok = false;
     } else if (s != "j2") {
-      d.add(p, "unknown perturbation \"" + s + "\" (expected \"j2\")");
+      d.add(p, "unknown perturbation \"" + s + "\" (expected \"j2\")", DiagnosticCode::UnknownName);
       ok = false;
     } else if (have_j2) {
-      d.add(p, "perturbation \"j2\" is listed twice");
+      d.add(p, "perturbation \"j2\" is listed twice", DiagnosticCode::DuplicateKey);
       ok = false;
     }
     have_j2 = have_j2 || s == "j2";
@@ -102,7 +102,7 @@ void parseOrbit(const Json* v, OrbitSpec& o, Diagnostics& d) {
       kind = orbitKindFromString(s);
       if (!kind)
         d.add(r.pathOf("kind"), "unknown orbit kind \"" + s +
-                                    "\" (expected circular, keplerian or sun_synchronous)");
+                                    "\" (expected circular, keplerian or sun_synchronous)", DiagnosticCode::UnknownName);
     }
   }
   if (const Json* p = r.get("perturbations")) parsePerturbations(*p, r.pathOf("perturbations"), d, o.j2);
@@ -145,7 +145,7 @@ void parseCamera(const Json* v, CameraSpec& c, Diagnostics& d) {
   if (const Json* a = r.get("arrays")) {
     const std::string path = r.pathOf("arrays");
     if (!a->is_array()) {
-      d.add(path, "expected an array of detector arrays, got " + describeType(*a));
+      d.add(path, "expected an array of detector arrays, got " + describeType(*a), DiagnosticCode::WrongType);
     } else {
       c.arrays.clear();
       for (size_t i = 0; i < a->size(); ++i) {
@@ -179,7 +179,7 @@ void parseSpacecraft(const Json* v, SpacecraftSpec& s, Diagnostics& d) {
       if (const Json* axes = wr.require("axes")) {
         const std::string path = wr.pathOf("axes");
         if (!axes->is_array()) {
-          d.add(path, "expected an array of [x, y, z] axes, got " + describeType(*axes));
+          d.add(path, "expected an array of [x, y, z] axes, got " + describeType(*axes), DiagnosticCode::WrongType);
         } else {
           for (size_t i = 0; i < axes->size(); ++i) {
             Vec3d a{0.0, 0.0, 0.0};
@@ -248,7 +248,7 @@ bool readLatLon(const Json& v, const std::string& path, Diagnostics& d, LatLonDe
   if (!v.is_array() || v.size() != 2) {
     d.add(path, "expected a [latitude, longitude] pair, got " +
                     (v.is_array() ? "an array of " + std::to_string(v.size()) + " elements"
-                                  : describeType(v)));
+                                  : describeType(v)), DiagnosticCode::WrongType);
     return false;
   }
   if (!readNumbers<2>(v, path, d, ll)) return false;
@@ -259,7 +259,7 @@ bool readLatLon(const Json& v, const std::string& path, Diagnostics& d, LatLonDe
 void readPoints(const Json& v, const std::string& path, Diagnostics& d,
                 std::vector<LatLonDeg>& out) {
   if (!v.is_array()) {
-    d.add(path, "expected an array of [latitude, longitude] pairs, got " + describeType(v));
+    d.add(path, "expected an array of [latitude, longitude] pairs, got " + describeType(v), DiagnosticCode::WrongType);
     return;
   }
   out.clear();
@@ -282,7 +282,7 @@ void parseRoute(const Json& v, const std::string& path, RouteSpec& rt, Diagnosti
       kind = routeKindFromString(s);
       if (!kind)
         d.add(r.pathOf("kind"), "unknown route kind \"" + s +
-                                    "\" (expected track, orthodromic, curve, area or stereo)");
+                                    "\" (expected track, orthodromic, curve, area or stereo)", DiagnosticCode::UnknownName);
     }
   }
   if (kind) {
@@ -300,7 +300,7 @@ void parseRoute(const Json& v, const std::string& path, RouteSpec& rt, Diagnosti
                                           allowedLawsText(*kind) + ")"
                                     : " (expected zero_pitch, alignment, optimal or "
                                       "route_following)";
-        d.add(r.pathOf("law"), "unknown law \"" + s + "\"" + expected);
+        d.add(r.pathOf("law"), "unknown law \"" + s + "\"" + expected, DiagnosticCode::UnknownName);
       }
     }
   }
@@ -328,7 +328,7 @@ void parseRoute(const Json& v, const std::string& path, RouteSpec& rt, Diagnosti
             rt.vertical = s == "geodetic" ? VerticalKind::Geodetic : VerticalKind::Geocentric;
           else
             d.add(r.pathOf("vertical"),
-                  "unknown vertical \"" + s + "\" (expected geocentric or geodetic)");
+                  "unknown vertical \"" + s + "\" (expected geocentric or geodetic)", DiagnosticCode::UnknownName);
         }
       }
       break;
@@ -360,7 +360,7 @@ void parseRoute(const Json& v, const std::string& path, RouteSpec& rt, Diagnosti
 void parseRoutes(const Json* v, std::vector<RouteSpec>& routes, Diagnostics& d) {
   if (!v) return;
   if (!v->is_array()) {
-    d.add("/routes", "expected an array of routes, got " + describeType(*v));
+    d.add("/routes", "expected an array of routes, got " + describeType(*v), DiagnosticCode::WrongType);
     return;
   }
   routes.assign(v->size(), RouteSpec{});
@@ -388,7 +388,7 @@ void parseView(const Json* v, std::optional<ViewSpec>& out, Diagnostics& d) {
         const std::string guess = closestKey(s, {"orbit", "chase", "sensor", "free"});
         d.add(r.pathOf("kind"), "unknown view kind \"" + s + "\" (" +
                                     (guess.empty() ? "" : "did you mean " + guess + "? ") +
-                                    "expected orbit, chase, sensor or free)");
+                                    "expected orbit, chase, sensor or free)", DiagnosticCode::UnknownName);
       }
     }
   }
@@ -476,7 +476,7 @@ Json parseRejectingDuplicates(const std::string& text, Diagnostics& d) {
           Frame& f = stack.back();
           f.key = parsed.get<std::string>();
           if (!f.keys.insert(f.key).second)
-            d.add(childPath(containerPath(), f.key), "duplicate key (only one value may be given)");
+            d.add(childPath(containerPath(), f.key), "duplicate key (only one value may be given)", DiagnosticCode::DuplicateKey);
         }
         break;
       case Json::parse_event_t::value:
@@ -493,7 +493,7 @@ Json parseRejectingDuplicates(const std::string& text, Diagnostics& d) {
 void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_document) {
   have_document = false;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    d.addFile("the file is empty");
+    d.addFile("the file is empty", DiagnosticCode::File);
     return;
   }
   if (const size_t deep = tooDeepAt(text); deep != std::string::npos) {
@@ -534,7 +534,7 @@ void parseInto(const std::string& text, Mission& m, Diagnostics& d, bool& have_d
       if (auto k = ellipsoidFromString(s))
         m.ellipsoid = *k;
       else
-        d.add("/ellipsoid", "unknown ellipsoid \"" + s + "\" (expected wgs84 or krasovsky)");
+        d.add("/ellipsoid", "unknown ellipsoid \"" + s + "\" (expected wgs84 or krasovsky)", DiagnosticCode::UnknownName);
     }
   }
   parseOrbit(root.require("orbit"), m.orbit, d);
@@ -564,10 +564,34 @@ bool suppressed(const std::string& path, const std::vector<std::string>& prefixe
     if (path == p || path.rfind(p + "/", 0) == 0) return true;
   return false;
 }
+
+std::vector<std::string> messagesOf(const std::vector<Diagnostic>& diagnostics) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : diagnostics) out.push_back(d.message());
+  return out;
+}
+
+std::vector<Diagnostic> wholeFile(const std::vector<std::string>& messages) {
+  std::vector<Diagnostic> out;
+  for (const std::string& m : messages) {
+    Diagnostic d;
+    d.code = DiagnosticCode::File;
+    d.whole_file = true;
+    d.text = m;
+    out.push_back(d);
+  }
+  return out;
+}
+
 }  // namespace
 
-ScenarioError::ScenarioError(std::vector<std::string> messages)
-    : InputError(joinLines(messages)), messages_(std::move(messages)) {}
+ScenarioError::ScenarioError(std::vector<Diagnostic> diagnostics)
+    : InputError(joinLines(messagesOf(diagnostics))),
+      diagnostics_(std::move(diagnostics)),
+      messages_(messagesOf(diagnostics_)) {}
+
+ScenarioError::ScenarioError(const std::vector<std::string>& messages)
+    : ScenarioError(wholeFile(messages)) {}
 
 Mission parseMission(const std::string& text, const std::string& file_label) {
   using namespace mission_detail;
@@ -575,10 +599,10 @@ Mission parseMission(const std::string& text, const std::string& file_label) {
   Diagnostics parse_diag;
   bool have_document = false;
   parseInto(text, m, parse_diag, have_document);
-  std::vector<std::string> messages;
+  std::vector<Diagnostic> problems;
   std::vector<std::string> prefixes;
   for (const auto& e : parse_diag.entries) {
-    messages.push_back(formatMessage(file_label, e));
+    problems.push_back(toDiagnostic(file_label, e));
     prefixes.push_back(e.path);
   }
   for (const auto& p : parse_diag.quiet_paths) prefixes.push_back(p);
@@ -592,10 +616,9 @@ Mission parseMission(const std::string& text, const std::string& file_label) {
     Diagnostics value_diag;
     validateInto(m, value_diag);
     for (const auto& e : value_diag.entries)
-      if (!suppressed(e.path, prefixes))
-        messages.push_back(formatMessage(file_label, e));
+      if (!suppressed(e.path, prefixes)) problems.push_back(toDiagnostic(file_label, e));
   }
-  if (!messages.empty()) throw ScenarioError(std::move(messages));
+  if (!problems.empty()) throw ScenarioError(std::move(problems));
   return m;
 }
 
@@ -619,12 +642,16 @@ Mission loadMissionWithRoutes(const std::string& path) {
   return m;
 }
 
-std::vector<std::string> validateMission(const Mission& m, const std::string& file_label) {
+std::vector<Diagnostic> validateMissionDiagnostics(const Mission& m, const std::string& file_label) {
   mission_detail::Diagnostics d;
   mission_detail::validateInto(m, d);
-  std::vector<std::string> out;
-  for (const auto& e : d.entries) out.push_back(mission_detail::formatMessage(file_label, e));
+  std::vector<Diagnostic> out;
+  for (const auto& e : d.entries) out.push_back(mission_detail::toDiagnostic(file_label, e));
   return out;
+}
+
+std::vector<std::string> validateMission(const Mission& m, const std::string& file_label) {
+  return messagesOf(validateMissionDiagnostics(m, file_label));
 }
 
 }  // namespace vizir

@@ -8,8 +8,8 @@
 //          and ERFA accepts the date.
 // orbit    every number finite. circular: altitude_km in [150, 40000], inclination_deg in
 //          [0, 180]. sun_synchronous: altitude_km in [150, 40000] and low enough for a
-//          sun-synchronous inclination to exist (J2 precession = 360 deg per tropical year,
-//          |cos i| <= 1), ltan_h in [0, 24). keplerian: e in [0, 1), perigee altitude
+//          sun-synchronous inclination to exist (sunSynchronousCosInclination, the initial
+//          state's own condition on the mission's ellipsoid: |cos i| <= 1), ltan_h in [0, 24). keplerian: e in [0, 1), perigee altitude
 //          a_km (1 - e) - 6378.137 >= 150 km, inclination_deg in [0, 180].
 // camera   focal_length_m, image_speed_mm_s, pixel_um > 0; tdi_stages >= 1; arrays non-empty,
 //          each half_length_mm > 0, zones >= 1, x_mm, z_mm finite; mount_quat_cam_from_body
@@ -60,6 +60,7 @@
 #include "core/mission/mission_detail.hpp"
 #include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_names.hpp"
+#include "core/orbit/initial_state.hpp"
 #include "core/time/utc_time.hpp"
 
 namespace vizir::mission_detail {
@@ -75,14 +76,15 @@ class Checker {
 
   bool finite(const std::string& path, double x) {
     if (std::isfinite(x)) return true;
-    d_.add(path, "number is not finite");
+    d_.add(path, "number is not finite", DiagnosticCode::NotFinite);
     return false;
   }
   void finite3(const std::string& path, const Vec3d& v) {
     for (size_t i = 0; i < 3; ++i) finite(childPath(path, i), v[i]);
   }
   void positive(const std::string& path, double x) {
-    if (finite(path, x) && !(x > 0.0)) d_.add(path, "must be > 0, got " + numberText(x));
+    if (finite(path, x) && !(x > 0.0))
+      d_.add(path, "must be > 0, got " + numberText(x), DiagnosticCode::NotPositive);
   }
   /// `what` x is outside [lo, hi] (or [lo, hi) with hi_open, (lo, hi) with both open).
   void range(const std::string& path, double x, double lo, double hi, const std::string& what,
@@ -91,9 +93,13 @@ class Checker {
     const bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
     if (!ok)
       d_.add(path, what + " " + numberText(x) + " is outside " + (lo_open ? "(" : "[") +
-                       numberText(lo) + ", " + numberText(hi) + (hi_open ? ")" : "]"));
+                       numberText(lo) + ", " + numberText(hi) + (hi_open ? ")" : "]"),
+             DiagnosticCode::OutOfRange);
   }
-  void add(const std::string& path, const std::string& message) { d_.add(path, message); }
+  void add(const std::string& path, const std::string& message,
+           DiagnosticCode code = DiagnosticCode::Rule) {
+    d_.add(path, message, code);
+  }
 
  private:
   Diagnostics& d_;
@@ -147,7 +153,7 @@ void checkInertia(Checker& c, const std::string& path, const Mat3d& inertia) {
                     numberText(p(2)) + " violate the triangle inequality (no rigid body has them)");
 }
 
-void checkOrbit(Checker& c, const OrbitSpec& o) {
+void checkOrbit(Checker& c, const OrbitSpec& o, EllipsoidKind ellipsoid) {
   const std::string p = "/orbit";
   auto altitude = [&] {
     c.range(p + "/altitude_km", o.altitude_km, kMinAltitude_km, kMaxAltitude_km, "altitude");
@@ -164,12 +170,9 @@ void checkOrbit(Checker& c, const OrbitSpec& o) {
       c.range(p + "/ltan_h", o.ltan_h, 0.0, 24.0, "local time of the ascending node", false, true);
       c.finite(p + "/arg_latitude_deg", o.arg_latitude_deg);
       if (std::isfinite(o.altitude_km) && o.altitude_km >= kMinAltitude_km) {
-        // cos i = -(dOmega/dt)_sun / (1.5 n J2 (R/a)^2), WGS-84 mu, R and EGM J2.
-        const double mu_m3_s2 = 3.986004418e14, r_m = 6378137.0, j2 = 1.08262668e-3;
-        const double a_m = r_m + o.altitude_km * 1e3;
-        const double n_rad_s = std::sqrt(mu_m3_s2 / (a_m * a_m * a_m));
-        const double node_rate_rad_s = 2.0 * M_PI / (365.2421897 * 86400.0);
-        const double cos_i = -node_rate_rad_s / (1.5 * n_rad_s * j2 * (r_m / a_m) * (r_m / a_m));
+        // The orbit the initial state builds: radius Re of the mission's ellipsoid + altitude.
+        const double cos_i =
+            sunSynchronousCosInclination(equatorialRadius_m(ellipsoid) + o.altitude_km * 1e3);
         if (cos_i < -1.0)
           c.add(p + "/altitude_km", "no sun-synchronous orbit exists at altitude " +
                                         numberText(o.altitude_km) + " km (J2 is too weak there)");
@@ -404,7 +407,7 @@ void checkRoute(Checker& c, const std::string& p, const RouteSpec& r, size_t n_a
 // path routes' ends are computed by the guidance, which refuses overlaps itself.
 std::optional<double> knownEnd_s(const RouteSpec& r) {
   if (r.duration_s) return r.start_s + *r.duration_s;
-  if (r.kind == RouteKind::Track) return r.start_s + 60.0;
+  if (r.kind == RouteKind::Track) return r.start_s + kDefaultTrackDuration_s;
   return std::nullopt;
 }
 
@@ -474,7 +477,7 @@ void checkSimulationWork(Checker& c, const Mission& m) {
   for (const RouteSpec& r : m.routes) {
     if (!std::isfinite(r.start_s) || r.start_s < 0.0 || r.start_s > kMaxRouteStart_s) return;
     double d = 0.0;
-    if (r.kind == RouteKind::Track) d = 60.0;
+    if (r.kind == RouteKind::Track) d = kDefaultTrackDuration_s;
     if (r.kind == RouteKind::Area || r.kind == RouteKind::Stereo) d = 900.0;
     if (r.duration_s) d = *r.duration_s;
     if (!std::isfinite(d) || d < 0.0 || d > kMaxRouteDuration_s) return;
@@ -510,7 +513,7 @@ void validateInto(const Mission& m, Diagnostics& d) {
   if (!cal || !utcToJulianDate(*cal))
     c.add("/epoch_utc", "\"" + m.epoch_utc +
                             "\" is not a valid UTC time (expected YYYY-MM-DDTHH:MM:SS[.fff]Z)");
-  checkOrbit(c, m.orbit);
+  checkOrbit(c, m.orbit, m.ellipsoid);
   checkCamera(c, m.camera);
   checkSpacecraft(c, m.spacecraft);
   checkController(c, m.controller);

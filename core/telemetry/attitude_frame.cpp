@@ -27,11 +27,11 @@ std::vector<bool> checkFrames(const Telemetry& tm, bool have_mount, const std::s
       case AttitudeFrameKind::Camera:
         if (!have_mount)
           kvnError(f.file, f.line, named(f) + " is the camera: its attitude becomes the spacecraft body's "
-                                              "only through the scenario's camera.mount_quat_cam_from_body; " + hint);
+                                              "only through the scenario's camera.mount_quat_cam_from_body; " + hint, DiagnosticCode::UnknownName);
         camera[i] = true;
         break;
       case AttitudeFrameKind::Unsupported:
-        kvnError(f.file, f.line, named(f) + ": unsupported attitude frame (" + kSupported + ")");
+        kvnError(f.file, f.line, named(f) + ": unsupported attitude frame (" + kSupported + ")", DiagnosticCode::UnknownName);
     }
   }
   return camera;

@@ -59,15 +59,15 @@ std::vector<std::string> splitWords(const std::string& text) {
   return w;
 }
 
-void kvnError(const std::string& path, int line, const std::string& message) {
-  throw InputError(path + ":" + std::to_string(line) + ": " + message);
+void kvnError(const std::string& path, int line, const std::string& message, DiagnosticCode code) {
+  throwAtLine(path, line, message, code);
 }
 
 double kvnNumber(const std::string& path, int line, const std::string& word) {
   const char* b = word.c_str();
   char* e = nullptr;
   const double x = std::strtod(b, &e);
-  if (e == b || *e != '\0') kvnError(path, line, "'" + word + "' is not a number");
+  if (e == b || *e != '\0') kvnError(path, line, "'" + word + "' is not a number", DiagnosticCode::WrongType);
   return x;
 }
 
@@ -75,7 +75,7 @@ double kvnNumber(const std::string& path, int line, const std::string& field, co
   const char* b = word.c_str();
   char* e = nullptr;
   const double x = std::strtod(b, &e);
-  if (e == b || *e != '\0') kvnError(path, line, field + " = '" + word + "': not a number");
+  if (e == b || *e != '\0') kvnError(path, line, field + " = '" + word + "': not a number", DiagnosticCode::WrongType);
   return x;
 }
 
@@ -92,13 +92,13 @@ FrameClass classifyFrame(const std::string& name) {
 void checkVersion(const std::string& path, const KvnLine& l) {
   const std::string v = l.value;
   if (v != "1.0" && v != "2.0" && v != "3.0" && v != "1" && v != "2" && v != "3")
-    kvnError(path, l.number, l.key + " = " + v + ": unsupported version (1.0, 2.0 and 3.0 are)");
+    kvnError(path, l.number, l.key + " = " + v + ": unsupported version (1.0, 2.0 and 3.0 are)", DiagnosticCode::UnknownName);
 }
 
 void checkCenter(const std::string& path, const KvnLine& l, const CcsdsReadOptions& o) {
   if (upper(l.value) != "EARTH" && !o.allow_any_center)
     kvnError(path, l.number, "CENTER_NAME = " + l.value +
-                                 ": the centre is not the Earth (only EARTH-centred states are replayed)");
+                                 ": the centre is not the Earth (only EARTH-centred states are replayed)", DiagnosticCode::UnknownName);
 }
 
 TimeSystem checkTimeSystem(const std::string& path, const KvnLine& l) {
@@ -106,21 +106,21 @@ TimeSystem checkTimeSystem(const std::string& path, const KvnLine& l) {
   const std::string u = upper(l.value);
   if (!ts && (u == "MRT" || u == "MET" || u == "SCLK"))
     kvnError(path, l.number, "TIME_SYSTEM = " + l.value + ": times relative to a mission reference epoch that the file "
-                                                          "does not give (ODM 502.0-B-2 annex A): not supported");
+                                                          "does not give (ODM 502.0-B-2 annex A): not supported", DiagnosticCode::UnknownName);
   if (!ts)
-    kvnError(path, l.number, "TIME_SYSTEM = " + l.value + ": unsupported time system (UTC, TAI, TT, GPS)");
+    kvnError(path, l.number, "TIME_SYSTEM = " + l.value + ": unsupported time system (UTC, TAI, TT, GPS)", DiagnosticCode::UnknownName);
   return *ts;
 }
 
 JulianDate2 kvnEpoch(const std::string& path, int line, const std::string& word, TimeSystem scale) {
   const auto tai = parseEpochAsTai(word, scale);
-  if (!tai) kvnError(path, line, "'" + word + "' is not a valid epoch (YYYY-MM-DDThh:mm:ss.s)");
+  if (!tai) kvnError(path, line, "'" + word + "' is not a valid epoch (YYYY-MM-DDThh:mm:ss.s)", DiagnosticCode::WrongType);
   return *tai;
 }
 
 TaiInstant kvnInstant(const std::string& path, int line, const std::string& word, TimeSystem scale) {
   const auto t = parseEpochExact(word, scale);
-  if (!t) kvnError(path, line, "'" + word + "' is not a valid epoch (YYYY-MM-DDThh:mm:ss.s or YYYY-DDDThh:mm:ss.s)");
+  if (!t) kvnError(path, line, "'" + word + "' is not a valid epoch (YYYY-MM-DDThh:mm:ss.s or YYYY-DDDThh:mm:ss.s)", DiagnosticCode::WrongType);
   return *t;
 }
 
@@ -143,12 +143,12 @@ void checkMessageHeader(const CcsdsMessage& m) {
   for (const CcsdsField& f : m.header)
     if (f.key != "CREATION_DATE" && f.key != "ORIGINATOR" && f.key != "CLASSIFICATION" && f.key != "MESSAGE_ID")
       kvnError(m.path, f.line, f.key + ": unknown " + m.kind +
-                                   " header keyword (CREATION_DATE, ORIGINATOR, CLASSIFICATION, MESSAGE_ID)");
+                                   " header keyword (CREATION_DATE, ORIGINATOR, CLASSIFICATION, MESSAGE_ID)", DiagnosticCode::UnknownKey);
 }
 
 const CcsdsField& requireMeta(const CcsdsMessage& m, const CcsdsSegment& s, const std::string& key) {
   const CcsdsField* f = findField(s.meta, key);
-  if (!f) kvnError(m.path, s.line, key + " missing in the metadata block");
+  if (!f) kvnError(m.path, s.line, key + " missing in the metadata block", DiagnosticCode::MissingKey);
   return *f;
 }
 

@@ -11,6 +11,7 @@
 #include "core/telemetry/ccsds_message.hpp"
 #include "core/telemetry/telemetry_time.hpp"
 #include "core/time/utc_time.hpp"
+#include "core/util/diagnostic.hpp"
 
 namespace vizir {
 
@@ -38,8 +39,10 @@ std::string upper(std::string s);
 /// The text without leading and trailing blanks (spaces, tabs, CR, LF).
 std::string trim(const std::string& s);
 
-/// InputError "path:line: message".
-[[noreturn]] void kvnError(const std::string& path, int line, const std::string& message);
+/// FileError "path:line: message" (core/util/diagnostic.hpp: the code, the line and the keyword
+/// as data).
+[[noreturn]] void kvnError(const std::string& path, int line, const std::string& message,
+                           DiagnosticCode code = DiagnosticCode::Rule);
 
 /// Strict number (the whole word); names the line when malformed. "nan" parses (NaN).
 double kvnNumber(const std::string& path, int line, const std::string& word);

@@ -31,7 +31,7 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
   const std::string version_key = "CCSDS_" + kind + "_VERS";
   if (lines.empty() || lines.front().key != version_key)
     kvnError(path, lines.empty() ? 1 : lines.front().number,
-             "not an " + kind + ": " + version_key + " expected first");
+             "not an " + kind + ": " + version_key + " expected first", DiagnosticCode::Syntax);
   m.version = {lines.front().key, lines.front().value, lines.front().number};
   m.last_line = lines.back().number;
   // Header -> (Meta -> data block)+. The OEM's data follow META_STOP directly; the AEM's sit
@@ -46,7 +46,7 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
       if (seg && seg->data.empty() && seg->covariance.empty())
         kvnError(path, l.number, "META_START: the metadata block of line " + std::to_string(seg->line) +
                                      " has no data (a metadata block must be followed by its " +
-                                     (aem ? "DATA_START ... DATA_STOP block)" : "state lines)"));
+                                     (aem ? "DATA_START ... DATA_STOP block)" : "state lines)"), DiagnosticCode::WrongType);
       m.segments.emplace_back();
       seg = &m.segments.back();
       seg->line = l.number;
@@ -59,7 +59,7 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
         } else if (l.keyValue()) {
           m.header.push_back({l.key, l.value, l.number});
         } else {
-          kvnError(path, l.number, "'" + l.text + "': expected KEYWORD = value in the header or META_START");
+          kvnError(path, l.number, "'" + l.text + "': expected KEYWORD = value in the header or META_START", DiagnosticCode::Syntax);
         }
         break;
       case State::Meta:
@@ -67,9 +67,9 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
           st = State::AfterMeta;
           seg->end_line = l.number;
         } else if (l.text == "META_START") {
-          kvnError(path, l.number, "META_START inside the metadata block of line " + std::to_string(seg->line));
+          kvnError(path, l.number, "META_START inside the metadata block of line " + std::to_string(seg->line), DiagnosticCode::Syntax);
         } else if (!l.keyValue()) {
-          kvnError(path, l.number, "'" + l.text + "': expected KEYWORD = value in the metadata");
+          kvnError(path, l.number, "'" + l.text + "': expected KEYWORD = value in the metadata", DiagnosticCode::Syntax);
         } else {
           seg->meta.push_back({l.key, l.value, l.number});
         }
@@ -80,18 +80,18 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
         if (l.text == "META_START") {
           if (aem && st == State::Data)
             kvnError(path, l.number, "META_START: the data block of line " + std::to_string(seg->line) +
-                                         " is not closed (DATA_STOP expected)");
+                                         " is not closed (DATA_STOP expected)", DiagnosticCode::Syntax);
           if (st == State::AfterMeta && aem)
             kvnError(path, l.number, "META_START: DATA_START expected after the metadata block of line " +
-                                         std::to_string(seg->line));
+                                         std::to_string(seg->line), DiagnosticCode::Syntax);
           beginMeta();
         } else if (aem && st != State::Data) {
           if (l.text != "DATA_START")
             kvnError(path, l.number, (l.keyValue() ? l.key : "'" + l.text + "'") +
-                                         ": unexpected here (DATA_START or META_START expected)");
+                                         ": unexpected here (DATA_START or META_START expected)", DiagnosticCode::Syntax);
           if (st == State::BetweenSegments)
             kvnError(path, l.number, "DATA_START: a second data block for the metadata block of line " +
-                                         std::to_string(seg->line));
+                                         std::to_string(seg->line), DiagnosticCode::Syntax);
           st = State::Data;
         } else if (aem && l.text == "DATA_STOP") {
           st = State::BetweenSegments;
@@ -100,7 +100,7 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
           st = State::Covariance;
         } else if (l.keyValue() || l.text == "DATA_START" || l.text == "DATA_STOP" || l.text == "META_STOP" ||
                    l.text == "COVARIANCE_STOP") {
-          kvnError(path, l.number, (l.keyValue() ? l.key : l.text) + ": unexpected keyword among the data lines");
+          kvnError(path, l.number, (l.keyValue() ? l.key : l.text) + ": unexpected keyword among the data lines", DiagnosticCode::UnknownKey);
         } else {
           seg->data.push_back({l.number, splitWords(l.text)});
           seg->end_line = l.number;
@@ -119,9 +119,9 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
           seg->covariance.back().keys.push_back({l.key, l.value, l.number});
         } else if (l.keyValue() || l.text == "META_START" || l.text == "COVARIANCE_START") {
           kvnError(path, l.number, (l.keyValue() ? l.key : l.text) + ": unexpected in a covariance block "
-                                                                        "(EPOCH, COV_REF_FRAME, matrix rows or COVARIANCE_STOP)");
+                                                                        "(EPOCH, COV_REF_FRAME, matrix rows or COVARIANCE_STOP)", DiagnosticCode::UnknownKey);
         } else if (seg->covariance.empty()) {
-          kvnError(path, l.number, "covariance row before the block's EPOCH");
+          kvnError(path, l.number, "covariance row before the block's EPOCH", DiagnosticCode::Syntax);
         } else {
           seg->covariance.back().rows.push_back({l.number, splitWords(l.text)});
         }
@@ -129,13 +129,13 @@ CcsdsMessage kvnMessage(const std::string& path, const std::string& text, const 
     }
   }
   if (st == State::Meta) kvnError(path, m.last_line, "META_STOP missing: the metadata block of line " +
-                                                         std::to_string(seg->line) + " is not closed");
+                                                         std::to_string(seg->line) + " is not closed", DiagnosticCode::MissingKey);
   if (st == State::Data && aem)
-    kvnError(path, m.last_line, "DATA_STOP missing: the data block of line " + std::to_string(seg->line) + " is not closed");
-  if (st == State::Covariance) kvnError(path, m.last_line, "COVARIANCE_STOP missing");
-  if (m.segments.empty()) kvnError(path, m.last_line, "META_START missing: no metadata block");
+    kvnError(path, m.last_line, "DATA_STOP missing: the data block of line " + std::to_string(seg->line) + " is not closed", DiagnosticCode::MissingKey);
+  if (st == State::Covariance) kvnError(path, m.last_line, "COVARIANCE_STOP missing", DiagnosticCode::MissingKey);
+  if (m.segments.empty()) kvnError(path, m.last_line, "META_START missing: no metadata block", DiagnosticCode::MissingKey);
   if (seg->data.empty() && seg->covariance.empty())
-    kvnError(path, seg->line, "META_START: the metadata block has no data");
+    kvnError(path, seg->line, "META_START: the metadata block has no data", DiagnosticCode::Syntax);
   return m;
 }
 

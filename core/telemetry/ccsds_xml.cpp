@@ -42,14 +42,16 @@ bool hasElementChildren(const pugi::xml_node& n) {
 struct Reader {
   const std::string& path;
   const Lines& lines;
-  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what) const { kvnError(path, lines.of(n), what); }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what, DiagnosticCode code) const {
+    kvnError(path, lines.of(n), what, code);
+  }
 
   /// Leaf children as fields (COMMENT skipped); an element with children is refused.
   std::vector<CcsdsField> fields(const pugi::xml_node& parent) const {
     std::vector<CcsdsField> out;
     for (const pugi::xml_node& c : parent.children()) {
       if (c.type() != pugi::node_element || isComment(c)) continue;
-      if (hasElementChildren(c)) fail(c, std::string("<") + c.name() + ">: unexpected element in <" + parent.name() + ">");
+      if (hasElementChildren(c)) fail(c, std::string("<") + c.name() + ">: unexpected element in <" + parent.name() + ">", DiagnosticCode::UnknownKey);
       out.push_back({upper(c.name()), textOf(c), lines.of(c)});
     }
     return out;
@@ -60,7 +62,7 @@ struct Reader {
     std::vector<std::string> out;
     for (const std::string& name : names) {
       const pugi::xml_node c = n.child(name.c_str());
-      if (!c) fail(n, "<" + name + "> missing in <" + std::string(n.name()) + ">");
+      if (!c) fail(n, "<" + name + "> missing in <" + std::string(n.name()) + ">", DiagnosticCode::MissingKey);
       out.push_back(textOf(c));
     }
     return out;
@@ -72,7 +74,7 @@ struct Reader {
       names.insert(names.end(), {"X_DDOT", "Y_DDOT", "Z_DDOT"});
     for (const pugi::xml_node& c : n.children())
       if (c.type() == pugi::node_element && !isComment(c) && std::find(names.begin(), names.end(), c.name()) == names.end())
-        fail(c, std::string("<") + c.name() + ">: unexpected element in <stateVector>");
+        fail(c, std::string("<") + c.name() + ">: unexpected element in <stateVector>", DiagnosticCode::UnknownKey);
     seg.data.push_back({lines.of(n), named(n, names)});
   }
 
@@ -98,12 +100,12 @@ struct Reader {
             line[i][j] = lines.of(c);
             known = true;
           }
-      if (!known) fail(c, "<" + std::string(c.name()) + ">: unexpected element in <covarianceMatrix>");
+      if (!known) fail(c, "<" + std::string(c.name()) + ">: unexpected element in <covarianceMatrix>", DiagnosticCode::UnknownKey);
     }
     for (size_t i = 0; i < 6; ++i) {
       CcsdsRow r{0, {}};
       for (size_t j = 0; j <= i; ++j) {
-        if (!line[i][j]) fail(n, "<C" + std::string(axis[i]) + "_" + axis[j] + "> missing in <covarianceMatrix>");
+        if (!line[i][j]) fail(n, "<C" + std::string(axis[i]) + "_" + axis[j] + "> missing in <covarianceMatrix>", DiagnosticCode::MissingKey);
         r.words.push_back(cell[i][j]);
         r.line = std::max(r.line, line[i][j]);
       }
@@ -125,7 +127,7 @@ struct Reader {
     std::vector<std::pair<std::string, std::string>> l;
     leaves(n, l);
     const auto epoch = std::find_if(l.begin(), l.end(), [](const auto& p) { return p.first == "EPOCH"; });
-    if (epoch == l.end()) fail(n, "<EPOCH> missing in <attitudeState>");
+    if (epoch == l.end()) fail(n, "<EPOCH> missing in <attitudeState>", DiagnosticCode::MissingKey);
     CcsdsRow row{lines.of(n), {epoch->second}};
     l.erase(epoch);
     // QC Q1 Q2 Q3 and their _DOT, wherever written, scalar first.
@@ -137,7 +139,7 @@ struct Reader {
       std::vector<std::pair<std::string, std::string>> group;
       for (const std::string& name : q) {
         const auto it = std::find_if(l.begin(), l.end(), [&](const auto& p) { return p.first == name; });
-        if (it == l.end()) fail(n, "<" + name + "> missing in <attitudeState>");
+        if (it == l.end()) fail(n, "<" + name + "> missing in <attitudeState>", DiagnosticCode::MissingKey);
         group.push_back(*it);
       }
       const size_t at = static_cast<size_t>(first - l.begin());
@@ -169,7 +171,7 @@ CcsdsMessage xmlMessage(const std::string& path, const std::string& text, const 
   const Lines lines(text);
   pugi::xml_document doc;
   const pugi::xml_parse_result ok = doc.load_buffer(text.data(), text.size());
-  if (!ok) kvnError(path, lines.of(ok.offset), std::string("not well-formed XML: ") + ok.description());
+  if (!ok) kvnError(path, lines.of(ok.offset), std::string("not well-formed XML: ") + ok.description(), DiagnosticCode::Syntax);
   const Reader rd{path, lines};
   const pugi::xml_node root = doc.document_element();
   CcsdsMessage m;
@@ -179,10 +181,10 @@ CcsdsMessage xmlMessage(const std::string& path, const std::string& text, const 
   const std::string version_key = "CCSDS_" + kind + "_VERS";
   if (upper(root.name()) != kind)
     rd.fail(root, "<" + std::string(root.name()) + ">: not an " + kind + " (root <" + upper(kind) + "> expected" +
-                      (upper(root.name()) == "NDM" ? "; combined NDM instantiations are not read" : "") + ")");
+                      (upper(root.name()) == "NDM" ? "; combined NDM instantiations are not read" : "") + ")", DiagnosticCode::Syntax);
   if (upper(root.attribute("id").value()) != version_key)
-    rd.fail(root, "<" + std::string(root.name()) + ">: id=\"" + version_key + "\" expected");
-  if (!root.attribute("version")) rd.fail(root, "<" + std::string(root.name()) + ">: version attribute missing");
+    rd.fail(root, "<" + std::string(root.name()) + ">: id=\"" + version_key + "\" expected", DiagnosticCode::Syntax);
+  if (!root.attribute("version")) rd.fail(root, "<" + std::string(root.name()) + ">: version attribute missing", DiagnosticCode::MissingKey);
   m.version = {version_key, trim(root.attribute("version").value()), lines.of(root)};
   for (const pugi::xml_node& c : root.children()) {
     if (c.type() != pugi::node_element || isComment(c)) continue;
@@ -192,30 +194,30 @@ CcsdsMessage xmlMessage(const std::string& path, const std::string& text, const 
     } else if (name == "body") {
       for (const pugi::xml_node& s : c.children()) {
         if (s.type() != pugi::node_element || isComment(s)) continue;
-        if (std::string(s.name()) != "segment") rd.fail(s, "<" + std::string(s.name()) + ">: unexpected in <body>");
+        if (std::string(s.name()) != "segment") rd.fail(s, "<" + std::string(s.name()) + ">: unexpected in <body>", DiagnosticCode::UnknownKey);
         CcsdsSegment seg;
         seg.line = lines.of(s);
         const pugi::xml_node meta = s.child("metadata");
-        if (!meta) rd.fail(s, "<metadata> missing in <segment>");
+        if (!meta) rd.fail(s, "<metadata> missing in <segment>", DiagnosticCode::MissingKey);
         seg.meta = rd.fields(meta);
         const pugi::xml_node data = s.child("data");
-        if (!data) rd.fail(s, "<data> missing in <segment>");
+        if (!data) rd.fail(s, "<data> missing in <segment>", DiagnosticCode::MissingKey);
         for (const pugi::xml_node& d : data.children()) {
           if (d.type() != pugi::node_element || isComment(d)) continue;
           const std::string dn = d.name();
           if (kind == "OEM" && dn == "stateVector") rd.stateVector(d, seg);
           else if (kind == "OEM" && dn == "covarianceMatrix") rd.covariance(d, seg);
           else if (kind == "AEM" && dn == "attitudeState") rd.attitudeState(d, seg);
-          else rd.fail(d, "<" + dn + ">: unexpected element in <data>");
+          else rd.fail(d, "<" + dn + ">: unexpected element in <data>", DiagnosticCode::UnknownKey);
         }
         seg.end_line = lines.of(data);
         m.segments.push_back(std::move(seg));
       }
     } else {
-      rd.fail(c, "<" + name + ">: unexpected element (header or body expected)");
+      rd.fail(c, "<" + name + ">: unexpected element (header or body expected)", DiagnosticCode::UnknownKey);
     }
   }
-  if (m.segments.empty()) kvnError(path, m.last_line, "no <segment> in the <body>");
+  if (m.segments.empty()) kvnError(path, m.last_line, "no <segment> in the <body>", DiagnosticCode::Syntax);
   return m;
 }
 

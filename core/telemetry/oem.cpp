@@ -41,7 +41,7 @@ CelestialFrame frameOf(const std::string& path, const CcsdsField& f, bool allow_
     return CelestialFrame::Gcrf;
   }
   kvnError(path, f.line, f.key + " = " + f.value + ": unsupported frame (GCRF, ICRF, EME2000, J2000, MOD, TOD, TEME, ITRF" +
-                             std::string(allow_local_orbital ? ", RTN" : "") + ")");
+                             std::string(allow_local_orbital ? ", RTN" : "") + ")", DiagnosticCode::UnknownName);
 }
 
 /// R_gcrf_from_frame at t_s, and (for ITRF) the Earth's angular velocity block of the state
@@ -65,20 +65,20 @@ void readCovariance(const CcsdsMessage& m, const CcsdsCovarianceBlock& b, TimeSy
                     CcsdsTimeBase& time, const JulianDate2& epoch_utc, const Telemetry& tm, size_t first_sample,
                     double frozen_t_s, Telemetry& out) {
   const CcsdsField* epoch = findField(b.keys, "EPOCH");
-  if (!epoch) kvnError(m.path, b.line, "EPOCH missing in the covariance block");
+  if (!epoch) kvnError(m.path, b.line, "EPOCH missing in the covariance block", DiagnosticCode::MissingKey);
   TelemetryCovariance c;
   c.line = epoch->line;
   c.t_s = time.seconds(kvnInstant(m.path, epoch->line, epoch->value, scale));
   // The lower triangle, row i with i + 1 numbers, in km^2, km^2/s, km^2/s^2 -> SI (x 1e6).
   if (b.rows.size() != 6)
     kvnError(m.path, b.rows.empty() ? epoch->line : b.rows.back().line,
-             "covariance matrix of " + std::to_string(b.rows.size()) + " row(s): a 6x6 lower triangle (6 rows) expected");
+             "covariance matrix of " + std::to_string(b.rows.size()) + " row(s): a 6x6 lower triangle (6 rows) expected", DiagnosticCode::UnknownName);
   Eigen::Matrix<double, 6, 6> P;
   for (size_t i = 0; i < 6; ++i) {
     const CcsdsRow& r = b.rows[i];
     if (r.words.size() != i + 1)
       kvnError(m.path, r.line, "covariance row " + std::to_string(i + 1) + " has " + std::to_string(r.words.size()) +
-                                   " number(s), " + std::to_string(i + 1) + " expected (lower triangle)");
+                                   " number(s), " + std::to_string(i + 1) + " expected (lower triangle)", DiagnosticCode::WrongType);
     static const char* const kAxes[] = {"X", "Y", "Z", "X_DOT", "Y_DOT", "Z_DOT"};
     for (size_t j = 0; j <= i; ++j)
       P(i, j) = P(j, i) = kvnNumber(m.path, r.line, std::string("C") + kAxes[i] + "_" + kAxes[j], r.words[j]) * 1e6;
@@ -130,7 +130,7 @@ Telemetry oemTelemetry(const CcsdsMessage& m, const CcsdsReadOptions& options) {
     if (const CcsdsField* c = findField(seg.meta, "CENTER_NAME"))  // first: the reason a Mars file is refused
       checkCenter(m.path, KvnLine{c->line, "", c->key, c->value}, options);
     for (const CcsdsField& f : seg.meta)
-      if (!kMetaKeys.count(f.key)) kvnError(m.path, f.line, f.key + ": unknown OEM metadata keyword");
+      if (!kMetaKeys.count(f.key)) kvnError(m.path, f.line, f.key + ": unknown OEM metadata keyword", DiagnosticCode::UnknownKey);
     for (const char* k : kMandatory) requireMeta(m, seg, k);
     const TimeSystem scale = segmentTimeSystem(m, seg, first_ts);
     for (const char* k : {"START_TIME", "STOP_TIME", "USEABLE_START_TIME", "USEABLE_STOP_TIME"})
@@ -148,7 +148,7 @@ Telemetry oemTelemetry(const CcsdsMessage& m, const CcsdsReadOptions& options) {
     for (const CcsdsRow& row : seg.data) {
       const std::vector<std::string>& w = row.words;
       if (w.size() != 7 && w.size() != 10)
-        kvnError(m.path, row.line, "a state line needs an epoch and 6 (or 9) numbers, got " + std::to_string(w.size() - 1));
+        kvnError(m.path, row.line, "a state line needs an epoch and 6 (or 9) numbers, got " + std::to_string(w.size() - 1), DiagnosticCode::WrongType);
       TelemetrySample s;
       s.t_s = time.seconds(kvnInstant(m.path, row.line, w[0], scale));
       double x[9];
@@ -173,11 +173,11 @@ Telemetry oemTelemetry(const CcsdsMessage& m, const CcsdsReadOptions& options) {
       }
       tm.samples.push_back(s);
     }
-    if (seg.data.empty()) kvnError(m.path, seg.line, "the segment has no state lines");
+    if (seg.data.empty()) kvnError(m.path, seg.line, "the segment has no state lines", DiagnosticCode::Syntax);
     for (const CcsdsCovarianceBlock& b : seg.covariance)
       readCovariance(m, b, scale, sf, time, *time.epochUtc(), tm, first_sample, frozen_t_s, tm);
   }
-  if (tm.samples.empty()) kvnError(m.path, m.last_line, "no state lines");
+  if (tm.samples.empty()) kvnError(m.path, m.last_line, "no state lines", DiagnosticCode::Syntax);
   tm.epoch_utc = options.epoch_utc ? options.epoch_utc : time.epochUtc();
   return tm;
 }

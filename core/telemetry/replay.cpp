@@ -37,11 +37,12 @@ std::vector<std::pair<size_t, size_t>> runs(const std::vector<double>& t, double
       char buf[160];
       std::snprintf(buf, sizeof buf, "%s: gap of %.6g s (to t = %.6g s), longer than %.6g s: left empty",
                     block, t[i] - t[i - 1], t[i], max_gap);
-      events.push_back({t[i - 1], 0, buf});
+      events.push_back({t[i - 1], 0, buf, false, ReplayEventKind::Gap});
     }
     if (i - b >= 2) out.emplace_back(b, i);
     else
-      events.push_back({t[b], 0, std::string(block) + ": a lone sample between gaps, not replayed"});
+      events.push_back({t[b], 0, std::string(block) + ": a lone sample between gaps, not replayed", false,
+                        ReplayEventKind::LoneSample});
     b = i;
   }
   return out;
@@ -124,7 +125,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
       o.progress(0.05 + 0.95 * double(e) / total, "positions");
     }
     for (size_t i = before; i < rp.events_.size(); ++i)
-      s.outliers += rp.events_[i].message.find("outlier") != std::string::npos ? 1 : 0;
+      s.outliers += rp.events_[i].kind == ReplayEventKind::Outlier ? 1 : 0;
     s.runs = rp.pos_runs_.size();
     rp.t0_ = std::min(rp.t0_, pos.t_s.front());
     rp.t1_ = std::max(rp.t1_, pos.t_s.back());
@@ -152,7 +153,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
       o.progress(0.05 + 0.95 * double(pos_done + e) / total, "attitudes");
     }
     for (size_t i = before; i < rp.events_.size(); ++i)
-      s.outliers += rp.events_[i].message.find("outlier") != std::string::npos ? 1 : 0;
+      s.outliers += rp.events_[i].kind == ReplayEventKind::Outlier ? 1 : 0;
     s.runs = rp.att_runs_.size();
     rp.t0_ = std::min(rp.t0_, att.t_s.front());
     rp.t1_ = std::max(rp.t1_, att.t_s.back());

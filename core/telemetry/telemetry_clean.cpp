@@ -31,7 +31,8 @@ std::vector<size_t> sortedIndices(const Telemetry& tm, const std::vector<size_t>
   if (disorder)
     events.push_back({first_t, first_line,
                       std::string(block) + ": " + std::to_string(disorder) +
-                          " sample(s) out of time order, sorted (the first at this line)"});
+                          " sample(s) out of time order, sorted (the first at this line)",
+                      false, ReplayEventKind::OutOfOrder, disorder});
   return idx;
 }
 
@@ -45,7 +46,8 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
     const TelemetrySample& s = tm.samples[i];
     if (!s.has_position) continue;
     if (!s.r_eci_m.allFinite() || (s.has_velocity && !s.v_eci_m_s.allFinite()) || !std::isfinite(s.t_s)) {
-      events.push_back({s.t_s, s.line, "position: NaN or infinite value, sample dropped"});
+      events.push_back({s.t_s, s.line, "position: NaN or infinite value, sample dropped", false,
+                        ReplayEventKind::Dropped});
       continue;
     }
     without_v += s.has_velocity ? 0 : 1;
@@ -54,7 +56,8 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
   out.velocity = without_v == 0;
   if (without_v && without_v < keep.size())
     events.push_back({0.0, 0, "position: " + std::to_string(without_v) +
-                                  " sample(s) without velocity: velocities ignored, taken from the spline", true});
+                                  " sample(s) without velocity: velocities ignored, taken from the spline",
+                      true, ReplayEventKind::NoVelocity, without_v});
   out.t_s.reserve(keep.size());  // exact sizes: no growth slack on days of samples
   out.x.reserve(keep.size());
   out.line.reserve(keep.size());
@@ -67,7 +70,8 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
                         same ? "position: duplicate time, repeated sample dropped"
                              : fmt("position: duplicate time with a different state (%.3f m away), "
                                    "the first sample kept (line %.0f)",
-                                   (s.r_eci_m - out.x.back().r_m).norm(), out.line.back())});
+                                   (s.r_eci_m - out.x.back().r_m).norm(), out.line.back()),
+                        false, same ? ReplayEventKind::Duplicate : ReplayEventKind::Conflict});
       continue;
     }
     out.t_s.push_back(s.t_s);
@@ -86,7 +90,8 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
     if (!s.has_attitude) continue;
     const double norm = s.q_body_from_eci.norm();
     if (!s.q_body_from_eci.coeffs().allFinite() || !std::isfinite(s.t_s) || !(norm > 1e-6)) {
-      events.push_back({s.t_s, s.line, "attitude: NaN, infinite or zero quaternion, sample dropped"});
+      events.push_back({s.t_s, s.line, "attitude: NaN, infinite or zero quaternion, sample dropped", false,
+                        ReplayEventKind::Dropped});
       continue;
     }
     if (std::abs(norm - 1.0) > 1e-6) ++renormalised;
@@ -94,7 +99,8 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
   }
   if (renormalised)
     events.push_back({0.0, 0, "attitude: " + std::to_string(renormalised) +
-                                  " quaternion(s) not of unit norm (by more than 1e-6), normalised", true});
+                                  " quaternion(s) not of unit norm (by more than 1e-6), normalised",
+                      true, ReplayEventKind::NotUnit, renormalised});
   Eigen::Quaterniond previous_raw = Eigen::Quaterniond::Identity();
   bool have_raw = false;
   out.t_s.reserve(keep.size());
@@ -109,7 +115,8 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
                         angle < 1e-9 ? "attitude: duplicate time, repeated sample dropped"
                                      : fmt("attitude: duplicate time with a different attitude "
                                            "(%.3f arcsec away), the first sample kept (line %.0f)",
-                                           angle * 206264.80624709636, out.line.back())});
+                                           angle * 206264.80624709636, out.line.back()),
+                        false, angle < 1e-9 ? ReplayEventKind::Duplicate : ReplayEventKind::Conflict});
       continue;
     }
     // A flip is a pair of neighbouring samples AS WRITTEN with q.q' < 0 (counted against the
@@ -125,7 +132,8 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
   }
   if (flips)
     events.push_back({0.0, 0, "attitude: " + std::to_string(flips) +
-                                  " quaternion sign flip(s) (q and -q are one attitude): made continuous", true});
+                                  " quaternion sign flip(s) (q and -q are one attitude): made continuous",
+                      true, ReplayEventKind::SignFlips, flips});
   return out;
 }
 

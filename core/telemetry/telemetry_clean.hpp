@@ -15,11 +15,28 @@
 
 namespace vizir {
 
+/// What a replay event reports: the field the summaries and the tests read (the message is for
+/// people and may be reworded).
+enum class ReplayEventKind {
+  Dropped,       ///< a NaN, infinite (or zero quaternion) sample dropped
+  NoVelocity,    ///< some positions without velocity: velocities taken from the spline
+  OutOfOrder,    ///< samples out of time order, sorted
+  Duplicate,     ///< a repeated time with the same sample, dropped
+  Conflict,      ///< a repeated time with a different sample, the first kept
+  NotUnit,       ///< quaternions not of unit norm, normalised
+  SignFlips,     ///< quaternion sign flips made continuous
+  Gap,           ///< a gap longer than the limit, left empty
+  LoneSample,    ///< a sample alone between gaps, not replayed
+  Outlier,       ///< a sample rejected by the smoothing
+};
+
 struct ReplayEvent {
   double t_s = 0.0;
   int line = 0;  ///< source line, 0 when not from one line
   std::string message;
   bool whole_series = false;  ///< a summary over the block (t_s, line unused)
+  ReplayEventKind kind = ReplayEventKind::Dropped;
+  size_t count = 1;  ///< samples (or pairs, for sign flips) the event stands for
 };
 
 struct PositionSeries {

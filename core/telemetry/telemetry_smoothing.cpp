@@ -23,7 +23,7 @@ void reportOutliers(const SlidingFit& fit, const std::vector<double>& t, const s
       char buf[160];
       std::snprintf(buf, sizeof buf, "%s outlier rejected: %.6g %s from the smoothed value", what,
                     distance[i], what[0] == 'p' ? "m" : "arcsec");
-      events.push_back({t[i], line[b + i], buf});
+      events.push_back({t[i], line[b + i], buf, false, ReplayEventKind::Outlier});
     }
 }
 

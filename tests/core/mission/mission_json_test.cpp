@@ -20,6 +20,7 @@ namespace {
 
 using nlohmann::ordered_json;
 using test::baseScenario;
+using test::diagnosticsOf;
 using test::errorsOf;
 
 const char* kMinimal = R"({"format": "vizir-scenario/1", "epoch_utc": "2026-03-20T10:00:00Z",
@@ -34,9 +35,11 @@ TEST(ScenarioSyntax, ReportsLineAndColumn) {
 }
 
 TEST(ScenarioSyntax, ReportsLineAndColumnOfTruncatedFile) {
-  const auto e = errorsOf("{\n\"format\": \"vizir-scenario/1\",\n\"orbit\": {");
+  const auto e = diagnosticsOf("{\n\"format\": \"vizir-scenario/1\",\n\"orbit\": {");
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_NE(e[0].find("line 3, column 11"), std::string::npos) << e[0];
+  EXPECT_EQ(e[0].code, DiagnosticCode::Syntax);
+  EXPECT_TRUE(e[0].whole_file);
+  EXPECT_EQ(e[0].text.rfind("line 3, column 11: ", 0), 0u) << e[0].text;
 }
 
 TEST(ScenarioSyntax, EmptyFile) {
@@ -45,10 +48,11 @@ TEST(ScenarioSyntax, EmptyFile) {
 }
 
 TEST(ScenarioSyntax, OverflowingNumberIsRejectedWithItsPlace) {
-  const auto e = errorsOf("{\n  \"format\": 1e999\n}");
+  const auto e = diagnosticsOf("{\n  \"format\": 1e999\n}");
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_NE(e[0].find("m.json: line 2, column 13"), std::string::npos) << e[0];
-  EXPECT_NE(e[0].find("1e999"), std::string::npos) << e[0];
+  EXPECT_EQ(e[0].code, DiagnosticCode::Syntax);
+  EXPECT_EQ(e[0].file, "m.json");
+  EXPECT_EQ(e[0].text.rfind("line 2, column 13: number out of range (not a finite double): ", 0), 0u) << e[0].text;
 }
 
 TEST(ScenarioSyntax, RootMustBeAnObject) {

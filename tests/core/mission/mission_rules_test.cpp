@@ -31,19 +31,18 @@ TEST_P(ScenarioRule, ReportsPathAndReason) {
   const RuleCase& c = GetParam();
   ordered_json j = baseScenario();
   c.edit(j);
-  const auto errors = errorsOf(j.dump());
-  ASSERT_FALSE(errors.empty()) << "no error for " << c.name;
-  const std::string prefix = std::string("m.json: ") + c.path + ": ";
+  const auto problems = test::diagnosticsOf(j.dump());
+  ASSERT_FALSE(problems.empty()) << "no error for " << c.name;
   bool found = false;
-  for (const auto& e : errors) {
-    if (e.rfind(prefix, 0) != 0) continue;
+  for (const Diagnostic& d : problems) {
+    if (d.file != "m.json" || d.whole_file || d.pointer != c.path) continue;
     bool all = true;
-    for (const auto& w : c.words) all = all && e.find(w) != std::string::npos;
+    for (const auto& w : c.words) all = all && d.text.find(w) != std::string::npos;
     found = found || all;
   }
   std::string all_text;
-  for (const auto& e : errors) all_text += "  " + e + "\n";
-  EXPECT_TRUE(found) << "expected a message at " << c.path << " with the words given; got:\n"
+  for (const Diagnostic& d : problems) all_text += "  " + d.message() + "\n";
+  EXPECT_TRUE(found) << "expected a problem at " << c.path << " with the words given; got:\n"
                      << all_text;
 }
 

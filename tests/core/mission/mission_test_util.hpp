@@ -45,4 +45,14 @@ inline std::vector<std::string> errorsOf(const std::string& text) {
   return {};
 }
 
+/// The same problems as data.
+inline std::vector<Diagnostic> diagnosticsOf(const std::string& text) {
+  try {
+    parseMission(text, "m.json");
+  } catch (const ScenarioError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
 }  // namespace vizir::test

@@ -14,6 +14,7 @@
 namespace vizir {
 namespace {
 
+using test::diagnosticOf;
 using test::errorOf;
 using test::tempFile;
 
@@ -49,11 +50,17 @@ TEST(CcsdsCorpus, EveryValidFileReadsAndEveryBrokenOneNamesItsLine) {
       const std::string err = errorOf([&] { readAny(e.path().string(), anyCentre()); });
       if (is_broken) {
         ++broken;
-        EXPECT_NE(err.find(name + ":"), std::string::npos) << dir << name << ": " << err;
+        const Diagnostic d = diagnosticOf([&] { readAny(e.path().string(), anyCentre()); });
+        EXPECT_EQ(std::filesystem::path(d.file).filename().string(), name) << dir << name << ": " << err;
+        EXPECT_TRUE(d.line && *d.line > 0) << dir << name << ": " << err;
       } else if (name == "AEMExample13.xml") {
-        EXPECT_NE(err.find("REF_FRAME_A = LVLH: an orbit-relative frame"), std::string::npos) << err;
+        const Diagnostic d = diagnosticOf([&] { readAny(e.path().string(), anyCentre()); });
+        EXPECT_EQ(d.keyword, "REF_FRAME_A") << err;
+        EXPECT_EQ(d.code, DiagnosticCode::UnknownName) << err;
       } else if (name == "OEMExample2.txt" || name == "OEMExample9.txt") {  // Orekit too needs the reference given
-        EXPECT_NE(err.find("TIME_SYSTEM = MRT: times relative to a mission reference epoch"), std::string::npos) << err;
+        const Diagnostic d = diagnosticOf([&] { readAny(e.path().string(), anyCentre()); });
+        EXPECT_EQ(d.keyword, "TIME_SYSTEM") << err;
+        EXPECT_EQ(d.code, DiagnosticCode::UnknownName) << err;
       } else {
         ++valid;
         EXPECT_EQ(err, "no error") << dir << name;
@@ -88,9 +95,10 @@ TEST(CcsdsCorpus, BrokenFilesAreRefusedForTheirOwnReason) {
   }
   for (const char* name : {"OEM-too-large-covariance-dimension.txt", "OEM-too-small-covariance-dimension.txt",
                            "OEM-keyword-within-covariance.txt"}) {
-    const std::string err = errorOf([&] { readOem(corpus(name), anyCentre()); });
-    EXPECT_NE(err.find(std::string(name) + ":"), std::string::npos) << err;
-    EXPECT_NE(err.find("covariance"), std::string::npos) << name << ": " << err;
+    const Diagnostic d = diagnosticOf([&] { readOem(corpus(name), anyCentre()); });
+    EXPECT_EQ(std::filesystem::path(d.file).filename().string(), name) << d.message();
+    // A row of the wrong length, or a keyword inside the block.
+    EXPECT_TRUE(d.code == DiagnosticCode::WrongType || d.code == DiagnosticCode::UnknownKey) << d.message();
   }
 }
 
@@ -165,10 +173,10 @@ TEST(CcsdsXml, XmlAndKvnFormsOfOneMessageReadIdentically) {
   std::string text = test::readAll(corpus("OEMExample3.xml"));
   text.replace(text.find("<X>"), 3, "<W>");
   text.replace(text.find("</X>"), 4, "</W>");
-  const std::string bad = errorOf([&] { readOem(tempFile("bad.xml", text), anyCentre()); });
-  EXPECT_NE(bad.find("bad.xml:32: <W>: unexpected element in <stateVector>"), std::string::npos) << bad;
-  EXPECT_NE(errorOf([&] { readOem(tempFile("cut.xml", text.substr(0, 900)), anyCentre()); }).find("not well-formed XML"),
-            std::string::npos);
+  test::expectAt(diagnosticOf([&] { readOem(tempFile("bad.xml", text), anyCentre()); }), "bad.xml", 32, "W",
+                 DiagnosticCode::UnknownKey);
+  EXPECT_EQ(diagnosticOf([&] { readOem(tempFile("cut.xml", text.substr(0, 900)), anyCentre()); }).code,
+            DiagnosticCode::Syntax);
 }
 
 TEST(CcsdsEpochs, SampleTimesReadBackAsWritten) {

@@ -20,7 +20,9 @@ namespace {
 
 std::string data(const std::string& name) { return test::sharedCcsds(name); }
 
+using test::diagnosticOf;
 using test::errorOf;
+using test::expectAt;
 using test::tempFile;
 
 TEST(CcsdsOem, IssFileLoadsWithItsEpochsAndStates) {
@@ -55,8 +57,10 @@ TEST(CcsdsOem, OrekitGcrfFileLoads) {
 
 TEST(Ccsds, MarsCentredFilesAreRefusedAtTheirCentreLine) {
   VIZIR_REQUIRE_SHARED_CCSDS();
-  EXPECT_NE(errorOf([] { readOem(data("OEMExample1.txt")); }).find("OEMExample1.txt:10: CENTER_NAME = MARS BARYCENTER"), std::string::npos);
-  EXPECT_NE(errorOf([] { readOem(data("OEM-ephemeris-number-format-error.txt")); }).find(":9: CENTER_NAME"), std::string::npos);
+  expectAt(diagnosticOf([] { readOem(data("OEMExample1.txt")); }), "OEMExample1.txt", 10, "CENTER_NAME",
+           DiagnosticCode::UnknownName);
+  expectAt(diagnosticOf([] { readOem(data("OEM-ephemeris-number-format-error.txt")); }),
+           "OEM-ephemeris-number-format-error.txt", 9, "CENTER_NAME", DiagnosticCode::UnknownName);
   for (const char* f : {"AEMExample01.txt", "AEMExample02.txt", "AEMExample10.txt", "AEM-wrong-keyword.txt"})
     EXPECT_NE(errorOf([&] { readAem(data(f)); }).find(std::string(f) + ":11: CENTER_NAME"), std::string::npos) << f;
 }
@@ -65,10 +69,10 @@ TEST(Ccsds, BrokenFilesNameTheirLine) {
   VIZIR_REQUIRE_SHARED_CCSDS();
   CcsdsReadOptions o;
   o.allow_any_center = true;  // read past the centre to reach the deliberate errors
-  EXPECT_NE(errorOf([&] { readOem(data("OEM-ephemeris-number-format-error.txt"), o); })
-                .find(":44: Z = 'this-is-not-a-number': not a number"), std::string::npos);
-  EXPECT_NE(errorOf([&] { readAem(data("AEM-wrong-keyword.txt"), o); })
-                .find(":24: WRONG_KEYWORD: unknown AEM metadata keyword"), std::string::npos);
+  expectAt(diagnosticOf([&] { readOem(data("OEM-ephemeris-number-format-error.txt"), o); }),
+           "OEM-ephemeris-number-format-error.txt", 44, "Z", DiagnosticCode::WrongType);
+  expectAt(diagnosticOf([&] { readAem(data("AEM-wrong-keyword.txt"), o); }), "AEM-wrong-keyword.txt", 24,
+           "WRONG_KEYWORD", DiagnosticCode::UnknownKey);
   // The valid Mars files load when allowed: every block, all lines.
   EXPECT_EQ(readOem(data("OEMExample1.txt"), o).samples.size(), 13u);
   EXPECT_EQ(readAem(data("AEMExample01.txt"), o).samples.size(), 8u);
@@ -121,7 +125,7 @@ TEST(CcsdsOem, TimeSystemsUtcTaiTtGps) {
   EXPECT_NEAR(t("TAI", "2022-01-17T12:00:37.000"), 0.0, 1e-6);
   EXPECT_NEAR(t("TT", "2022-01-17T12:01:09.184"), 0.0, 1e-6);
   EXPECT_NEAR(t("GPS", "2022-01-17T12:00:18.000"), 0.0, 1e-6);
-  EXPECT_NE(errorOf([&] { t("TDB", "2022-01-17T12:00:00"); }).find(":9: TIME_SYSTEM = TDB: unsupported time system"), std::string::npos);
+  expectAt(diagnosticOf([&] { t("TDB", "2022-01-17T12:00:00"); }), ".oem", 9, "TIME_SYSTEM", DiagnosticCode::UnknownName);
 }
 
 TEST(CcsdsOem, FramesEciItrfAndRefusals) {
@@ -143,8 +147,8 @@ TEST(CcsdsOem, FramesEciItrfAndRefusals) {
   // the Earth's rotation is ~1e-5 m here (measured 9.9e-6 m).
   EXPECT_LT((s.r_eci_m - e.r_m).norm(), 1e-4);
   EXPECT_LT((s.v_eci_m_s - e.v_m_s).norm(), 1e-7);
-  EXPECT_NE(errorOf([&] { readOem(tempFile("f.oem", oneLineOem("CIRF", "UTC", "2022-01-17T12:00:10")), o); })
-                .find(":8: REF_FRAME = CIRF: unsupported frame"), std::string::npos);
+  expectAt(diagnosticOf([&] { readOem(tempFile("f.oem", oneLineOem("CIRF", "UTC", "2022-01-17T12:00:10")), o); }),
+           "f.oem", 8, "REF_FRAME", DiagnosticCode::UnknownName);
 }
 
 TEST(CcsdsAem, UnsupportedAttitudeTypeNamesLineAndKeyword) {
@@ -152,8 +156,8 @@ TEST(CcsdsAem, UnsupportedAttitudeTypeNamesLineAndKeyword) {
   std::ifstream in(data("AEMExample04.txt"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("QUATERNION/DERIVATIVE"), 21, "QUATERNION/SNAP");
-  EXPECT_NE(errorOf([&] { readAem(tempFile("eul.aem", text)); }).find(":17: ATTITUDE_TYPE = QUATERNION/SNAP: unsupported attitude type"),
-            std::string::npos);
+  expectAt(diagnosticOf([&] { readAem(tempFile("eul.aem", text)); }), "eul.aem", 17, "ATTITUDE_TYPE",
+           DiagnosticCode::UnknownName);
 }
 
 TEST(CcsdsWriters, OemAndAemReadBackIdentically) {

@@ -139,7 +139,7 @@ TEST(ReplayFastMotion, InjectedOutliersAreRejectedAndDoNotLeak) {
   EXPECT_EQ(rp.attitudeSummary().outliers, 2u);
   EXPECT_EQ(rp.positionSummary().outliers, 1u);
   for (const ReplayEvent& ev : rp.events()) {
-    if (ev.message.find("outlier") != std::string::npos) {
+    if (ev.kind == ReplayEventKind::Outlier) {
       EXPECT_TRUE(ev.t_s == t_bad[0] || ev.t_s == t_bad[1]) << ev.t_s << ": " << ev.message;
     }
   }

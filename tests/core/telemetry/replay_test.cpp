@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <cstdio>
 
 #include "tests/core/telemetry/telemetry_test_support.hpp"
@@ -100,8 +101,8 @@ TEST(TelemetryReplay, OutlierIsRejectedReportedAndDoesNotLeak) {
   const TelemetryReplay rp = TelemetryReplay::build(tm);
   int pos = 0, att = 0;
   for (const ReplayEvent& ev : rp.events()) {
-    if (ev.message.find("position outlier") != std::string::npos && ev.t_s == 600.0) ++pos;
-    if (ev.message.find("attitude outlier") != std::string::npos && ev.t_s == 300.0) ++att;
+    if (ev.kind == ReplayEventKind::Outlier && ev.t_s == 600.0) ++pos;
+    if (ev.kind == ReplayEventKind::Outlier && ev.t_s == 300.0) ++att;
   }
   EXPECT_EQ(pos, 1);
   EXPECT_EQ(att, 1);
@@ -135,7 +136,7 @@ TEST(TelemetryReplay, SignFlipsChangeNothing) {
   const TelemetryReplay a = TelemetryReplay::build(synth(1.0, 5.0, 10.0, 7, false));
   const TelemetryReplay b = TelemetryReplay::build(synth(1.0, 5.0, 10.0, 7, true));
   bool reported = false;
-  for (const ReplayEvent& ev : b.events()) reported |= ev.message.find("sign flip") != std::string::npos;
+  for (const ReplayEvent& ev : b.events()) reported |= ev.kind == ReplayEventKind::SignFlips;
   EXPECT_TRUE(reported);
   for (double t = 0.0; t <= 1200.0; t += 0.7) {
     EXPECT_LT(a.at(t).attitude.q_body_from_eci.angularDistance(b.at(t).attitude.q_body_from_eci), 1e-12);
@@ -157,13 +158,16 @@ TEST(TelemetryReplay, DuplicatesDisorderAndNansAreHandledAndReported) {
   nan.q_body_from_eci.w() = std::nan("");
   messy.samples.push_back(nan);
   const TelemetryReplay clean = TelemetryReplay::build(tm), rp = TelemetryReplay::build(messy);
-  std::string all;
-  for (const ReplayEvent& ev : rp.events()) all += ev.message + "\n";
-  EXPECT_NE(all.find("out of time order"), std::string::npos);
-  EXPECT_NE(all.find("duplicate time, repeated sample dropped"), std::string::npos);
-  EXPECT_NE(all.find("duplicate time with a different state (50.000 m away)"), std::string::npos);
-  EXPECT_NE(all.find("position: NaN"), std::string::npos);
-  EXPECT_NE(all.find("attitude: NaN"), std::string::npos);
+  std::map<ReplayEventKind, std::vector<const ReplayEvent*>> of;
+  for (const ReplayEvent& ev : rp.events()) of[ev.kind].push_back(&ev);
+  // One report per block (position, attitude): the swapped pair and the first appended sample.
+  ASSERT_EQ(of[ReplayEventKind::OutOfOrder].size(), 2u);
+  for (const ReplayEvent* e : of[ReplayEventKind::OutOfOrder]) EXPECT_EQ(e->count, 2u);
+  EXPECT_EQ(of[ReplayEventKind::Duplicate].size(), 3u);  // 500's state and attitude, 700's attitude
+  ASSERT_EQ(of[ReplayEventKind::Conflict].size(), 1u);   // 700's state, moved 50 m
+  EXPECT_EQ(of[ReplayEventKind::Conflict][0]->t_s, tm.samples[700].t_s);
+  ASSERT_EQ(of[ReplayEventKind::Dropped].size(), 2u);       // the NaN sample, from both blocks
+  for (const ReplayEvent* e : of[ReplayEventKind::Dropped]) EXPECT_EQ(e->t_s, 800.5);
   for (double t = 0.0; t <= 1200.0; t += 0.9) {
     EXPECT_LT((clean.at(t).eci.r_m - rp.at(t).eci.r_m).norm(), 1e-9);
     EXPECT_LT(clean.at(t).attitude.q_body_from_eci.angularDistance(rp.at(t).attitude.q_body_from_eci), 1e-12);

@@ -27,16 +27,16 @@ TEST(SignFlips, CountedAsAdjacentPairsOfTheFileAndMadeContinuous) {
   for (size_t k = 1; k < 7; ++k) EXPECT_GT(out.q_body_from_eci[k].coeffs().dot(out.q_body_from_eci[k - 1].coeffs()), 0.0);
   size_t reports = 0;
   for (const ReplayEvent& e : events)
-    if (e.message.find("sign flip") != std::string::npos) {
+    if (e.kind == ReplayEventKind::SignFlips) {
       ++reports;
-      EXPECT_NE(e.message.find("attitude: 2 quaternion sign flip(s)"), std::string::npos) << e.message;
+      EXPECT_EQ(e.count, 2u) << e.message;
     }
   EXPECT_EQ(reports, 1u);
   // A file whose samples are all of one sign has none.
   for (TelemetrySample& s : tm.samples) s.q_body_from_eci.coeffs() = s.q_body_from_eci.coeffs().cwiseAbs();
   events.clear();
   cleanAttitudes(tm, events);
-  for (const ReplayEvent& e : events) EXPECT_EQ(e.message.find("sign flip"), std::string::npos) << e.message;
+  for (const ReplayEvent& e : events) EXPECT_NE(e.kind, ReplayEventKind::SignFlips) << e.message;
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ TEST(TelemetrySmoothing, AnOutlierIsRejectedAndReported) {
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].t_s, 400.0);
   EXPECT_EQ(ev[0].line, 500);
-  EXPECT_NE(ev[0].message.find("position outlier rejected"), std::string::npos) << ev[0].message;
+  EXPECT_EQ(ev[0].kind, ReplayEventKind::Outlier) << ev[0].message;
   EXPECT_LT((s.x[400].r_m - circular(400.0).r_m).norm(), 10.0);  // the fit's value, not the outlier
 }
 

@@ -9,9 +9,35 @@
 #include <iterator>
 #include <string>
 
+#include "core/util/diagnostic.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir::test {
+
+/// The diagnostic of the FileError `f` throws (a failure, and an empty one, otherwise).
+inline Diagnostic diagnosticOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const FileError& e) {
+    return e.diagnostic();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a FileError: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "no error";
+  return {};
+}
+
+/// The diagnostic names the file (its name ends so), the line, the keyword and the code.
+inline void expectAt(const Diagnostic& d, const std::string& file_end, int line, const std::string& keyword,
+                     DiagnosticCode code) {
+  EXPECT_GE(d.file.size(), file_end.size()) << d.message();
+  EXPECT_EQ(d.file.substr(d.file.size() >= file_end.size() ? d.file.size() - file_end.size() : 0), file_end)
+      << d.message();
+  EXPECT_EQ(d.line, line) << d.message();
+  EXPECT_EQ(d.keyword, keyword) << d.message();
+  EXPECT_STREQ(diagnosticId(d.code), diagnosticId(code)) << d.message();
+}
 
 /// The InputError message `f` throws, or "no error".
 inline std::string errorOf(const std::function<void()>& f) {

@@ -72,7 +72,7 @@ void readCovariance(const CcsdsMessage& m, const CcsdsCovarianceBlock& b, TimeSy
   // The lower triangle, row i with i + 1 numbers, in km^2, km^2/s, km^2/s^2 -> SI (x 1e6).
   if (b.rows.size() != 6)
     kvnError(m.path, b.rows.empty() ? epoch->line : b.rows.back().line,
-             "covariance matrix of " + std::to_string(b.rows.size()) + " row(s): a 6x6 lower triangle (6 rows) expected", DiagnosticCode::UnknownName);
+             "covariance matrix of " + std::to_string(b.rows.size()) + " row(s): a 6x6 lower triangle (6 rows) expected", DiagnosticCode::WrongType);
   Eigen::Matrix<double, 6, 6> P;
   for (size_t i = 0; i < 6; ++i) {
     const CcsdsRow& r = b.rows[i];

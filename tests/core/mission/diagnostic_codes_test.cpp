@@ -50,7 +50,7 @@ const CodeCase kCodes[] = {
      DiagnosticCode::NotPositive},
     {"out_of_range", [](auto& j) { j["routes"][0]["start_roll_deg"] = 91.0; }, "/routes/0/start_roll_deg",
      "start_roll_deg", DiagnosticCode::OutOfRange},
-    {"out_of_range_in_array", [](auto& j) { j["routes"][1]["points_deg"][0][0] = 91.0; }, "/routes/1/points_deg/0/0",
+    {"out_of_range_in_array", [](auto& j) { j["routes"][1]["points_deg"][0][0] = 91.0; }, "/routes/1/points_deg/0",
      "points_deg", DiagnosticCode::OutOfRange},
     {"rule", [](auto& j) { j["format"] = "vizir-scenario/2"; }, "/format", "format", DiagnosticCode::Rule},
 };

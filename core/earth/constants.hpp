@@ -2,13 +2,10 @@
 // kTtMinusTai_s) are core/time's, included here for the code that uses both.
 #pragma once
 
+#include "core/math/angles.hpp"
 #include "core/time/time_constants.hpp"
 
 namespace vizir {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-constexpr double kRadToDeg = 180.0 / kPi;
 
 /// Earth's gravitational parameter, m^3/s^2 (WGS-84 / EGM96 value, brief of the orbit branch).
 constexpr double kEarthMu_m3_s2 = 3.986004418e14;

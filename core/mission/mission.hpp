@@ -77,6 +77,9 @@ enum class RouteKind { Track, Orthodromic, Curve, Area, Stereo };
 /// path-following routes take route_following (default) or optimal.
 enum class LawKind { ZeroPitch, Alignment, Optimal, RouteFollowing };
 
+/// A track route's span when the file gives no duration_s (doc/formats.md §2.9).
+constexpr double kDefaultTrackDuration_s = 60.0;
+
 struct RouteSpec {
   RouteKind kind = RouteKind::Track;
   LawKind law = LawKind::Alignment;

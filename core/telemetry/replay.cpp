@@ -41,11 +41,12 @@ std::vector<std::pair<size_t, size_t>> runs(const std::vector<double>& t, double
       char buf[160];
       std::snprintf(buf, sizeof buf, "%s: gap of %.6g s (to t = %.6g s), longer than %.6g s: left empty",
                     block, t[i] - t[i - 1], t[i], max_gap);
-      events.push_back({t[i - 1], 0, buf});
+      events.push_back({t[i - 1], 0, buf, false, ReplayEventKind::Gap});
     }
     if (i - b >= 2) out.emplace_back(b, i);
     else
-      events.push_back({t[b], 0, std::string(block) + ": a lone sample between gaps, not replayed"});
+      events.push_back({t[b], 0, std::string(block) + ": a lone sample between gaps, not replayed", false,
+                        ReplayEventKind::LoneSample});
     b = i;
   }
   return out;
@@ -117,7 +118,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
       report("positions", e);
     }
     for (size_t i = before; i < events.size(); ++i)
-      s.outliers += events[i].message.find("outlier") != std::string::npos ? 1 : 0;
+      s.outliers += events[i].kind == ReplayEventKind::Outlier ? 1 : 0;
     const std::pair<double, double> span(pos.t_s.front(), pos.t_s.back());
     const bool velocity = pos.velocity;
     pos = PositionSeries();  // no longer needed
@@ -163,7 +164,7 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
       progress(e);
     }
     for (size_t i = before; i < events.size(); ++i)
-      s.outliers += events[i].message.find("outlier") != std::string::npos ? 1 : 0;
+      s.outliers += events[i].kind == ReplayEventKind::Outlier ? 1 : 0;
     const std::pair<double, double> span(att.t_s.front(), att.t_s.back());
     att = AttitudeSeries();  // no longer needed
     for (size_t k = 0; k < t.size(); ++k) {

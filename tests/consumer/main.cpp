@@ -31,7 +31,7 @@ int main() {
 
   // Sun-synchronous circular orbit (Vallado 4th ed. §9.6): -3/2 n J2 (R/a)^2 cos i equals the
   // nodal rate the core takes for the Sun's, 1.990968719e-7 rad/s; WGS-84 a = 6378137 m,
-  // mu = 3.986004418e14 m^3/s^2, J2 = 1.08262668e-3 (interfaces.md).
+  // mu = 3.986004418e14 m^3/s^2, J2 = 1.08262668e-3 (doc/formats.md §1.6).
   const double a_m = 6378137.0 + 650e3;
   const double n_rad_s = std::sqrt(3.986004418e14 / (a_m * a_m * a_m));
   const double sun_rate_rad_s = 1.990968719e-7;

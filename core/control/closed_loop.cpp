@@ -9,6 +9,7 @@
 #include "core/dynamics/rk4.hpp"
 #include "core/math/angles.hpp"
 #include "core/math/quaternion_kinematics.hpp"
+#include "core/mission/sampling_rule.hpp"
 #include "core/util/errors.hpp"
 
 namespace vizir {
@@ -27,17 +28,9 @@ Eigen::Matrix3d truthInertia(const SpacecraftSpec& sc) {
 }
 
 int checkedStepsPerPeriod(double step_s, double period_s) {
-  if (!(step_s > 0.0) || !std::isfinite(step_s)) throw InputError("simulation.step_s must be positive");
-  if (!(period_s > 0.0) || !std::isfinite(period_s))
-    throw InputError("controller.period_s must be positive");
-  const double ratio = period_s / step_s;
-  if (ratio < 1.0 - 1e-9)
-    throw InputError("simulation.step_s (" + std::to_string(step_s) +
-                     ") must not exceed controller.period_s (" + std::to_string(period_s) + ")");
-  const double n = std::round(ratio);
-  if (std::abs(period_s - n * step_s) > 1e-9)
-    throw InputError("controller.period_s must be an integer multiple of simulation.step_s");
-  return static_cast<int>(n);
+  if (const auto problem = samplingProblem(step_s, period_s))
+    throw InputError(problem->pointer + ": " + problem->text);
+  return stepsPerPeriod(step_s, period_s);
 }
 
 std::optional<ReactionWheelArray> makeWheels(const SpacecraftSpec& sc, double friction) {
@@ -72,8 +65,8 @@ ClosedLoop::ClosedLoop(const SpacecraftSpec& spacecraft, const ControllerSpec& c
       step_s_(simulation.step_s),
       period_s_(controller.period_s),
       steps_per_period_(checkedStepsPerPeriod(simulation.step_s, controller.period_s)) {
-  if (controller.kind != "pd_lyapunov")
-    throw InputError("controller.kind: unknown controller '" + controller.kind + "'");
+  if (const auto problem = controllerKindProblem(controller.kind))
+    throw InputError("/controller/kind: " + *problem);
   if (!wheels_ && !(spacecraft.max_torque_N_m > 0.0))
     throw InputError("spacecraft.max_torque_N_m must be positive");
   if (!(spacecraft.min_torque_N_m >= 0.0))

@@ -13,6 +13,7 @@
 
 #include "core/earth/geodetic_types.hpp"
 #include "core/imaging/camera_spec.hpp"
+#include "core/mission/view_spec.hpp"
 #include "core/orbit/orbit_spec.hpp"
 
 namespace vizir {
@@ -122,45 +123,6 @@ struct ImagingSpec {
   double strip_length_km = 20.0;        ///< a point target's route, centred on it
 };
 
-/// The 3D view's camera kinds (ui/render's views): Earth-centred orbit, chase behind the
-/// satellite, through the sensor, free.
-enum class ViewKind { Orbit, Chase, Sensor, Free };
-
-constexpr double kDefaultChaseDistance_m = 2.5e6;  ///< a chase view's default distance_m
-
-/// The optional "view" section (doc/formats.md §2.10): the 3D view's camera, saved
-/// with the mission. Defaults are ui/render/view_settings.hpp's ViewSettings (a chase view's
-/// distance kDefaultChaseDistance_m). The free_* vectors are keys of a free view only.
-struct ViewSpec {
-  ViewKind kind = ViewKind::Orbit;
-  double distance_m = 2.2e7;  ///< orbit: eye from the Earth's centre; chase: from the satellite
-  double azimuth_deg = 0.0;
-  double elevation_deg = 20.0;
-  double fov_deg = 40.0;  ///< vertical field of the orbit, chase and free views
-  double sensor_fov_deg = 3.0;
-  double satellite_scale_m = 3e5;  ///< size the satellite model is drawn at
-  Vec3d free_eye_eci_m{3e7, 0.0, 0.0};
-  Vec3d free_centre_eci_m{0.0, 0.0, 0.0};
-  Vec3d free_up_eci{0.0, 0.0, 1.0};
-};
-
-inline bool operator==(const ViewSpec& a, const ViewSpec& b) {
-  return a.kind == b.kind && a.distance_m == b.distance_m && a.azimuth_deg == b.azimuth_deg &&
-         a.elevation_deg == b.elevation_deg && a.fov_deg == b.fov_deg &&
-         a.sensor_fov_deg == b.sensor_fov_deg && a.satellite_scale_m == b.satellite_scale_m &&
-         a.free_eye_eci_m == b.free_eye_eci_m && a.free_centre_eci_m == b.free_centre_eci_m &&
-         a.free_up_eci == b.free_up_eci;
-}
-inline bool operator!=(const ViewSpec& a, const ViewSpec& b) { return !(a == b); }
-
-/// The defaults of a view of kind `k`.
-inline ViewSpec defaultViewSpec(ViewKind k) {
-  ViewSpec v;
-  v.kind = k;
-  if (k == ViewKind::Chase) v.distance_m = kDefaultChaseDistance_m;
-  return v;
-}
-
 struct Mission {
   std::string format = "vizir-scenario/1";
   std::string epoch_utc = "2026-03-20T10:00:00Z";
@@ -172,9 +134,12 @@ struct Mission {
   DisturbancesSpec disturbances;
   SimulationSpec simulation;
   std::vector<RouteSpec> routes;
-  std::optional<ViewSpec> view;  ///< absent: the file has no "view" section
+  std::optional<ViewSpec> view;  ///< absent: the file has no "view" section (missionView)
   std::optional<ImagingSpec> imaging;  ///< absent: the file has no "imaging" section (defaults)
   std::vector<TargetSpec> targets;     ///< the optional "targets" section
 };
+
+/// The view a mission asks for: its "view" section, or the defaults of an orbit view.
+inline ViewSpec missionView(const Mission& m) { return m.view.value_or(defaultViewSpec(ViewKind::Orbit)); }
 
 }  // namespace vizir

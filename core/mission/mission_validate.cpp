@@ -69,6 +69,7 @@
 #include "core/mission/mission_detail.hpp"
 #include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_names.hpp"
+#include "core/mission/sampling_rule.hpp"
 #include "core/orbit/initial_state.hpp"
 #include "core/orbit/sgp4.hpp"
 #include "core/orbit/tle.hpp"
@@ -310,8 +311,7 @@ void checkSpacecraft(Checker& c, const SpacecraftSpec& s) {
 
 void checkController(Checker& c, const ControllerSpec& k) {
   const std::string p = "/controller";
-  if (k.kind != "pd_lyapunov")
-    c.add(p + "/kind", "unknown controller kind \"" + k.kind + "\" (expected pd_lyapunov)");
+  if (const auto problem = controllerKindProblem(k.kind)) c.add(p + "/kind", *problem, DiagnosticCode::UnknownName);
   for (const auto& [key, v] : {std::pair{"k_a_N_m", k.k_a_N_m}, std::pair{"k_w_N_m_s", k.k_w_N_m_s},
                                std::pair{"bandwidth_hz", k.bandwidth_hz},
                                std::pair{"damping", k.damping}})
@@ -347,10 +347,10 @@ void checkSimulation(Checker& c, const SimulationSpec& s, double period_s) {
   if (std::isfinite(s.step_s) && s.step_s > 0.0 && s.step_s < kMinSimulationStep_s)
     c.add(p + "/step_s", "step " + numberText(s.step_s) + " s is below the limit of " +
                              numberText(kMinSimulationStep_s) + " s (README, Limits)");
-  if (std::isfinite(s.step_s) && std::isfinite(period_s) && s.step_s > period_s)
-    c.add(p + "/step_s", "step " + numberText(s.step_s) +
-                             " s is longer than the control period controller.period_s = " +
-                             numberText(period_s) + " s");
+  // The grid's own rule; its "> 0" problems are the checks' above and checkController's.
+  if (const auto problem = samplingProblem(s.step_s, period_s);
+      problem && problem->code == DiagnosticCode::Rule)
+    c.add(problem->pointer, problem->text, problem->code);
   c.finite3(p + "/initial_attitude_error_deg", s.initial_attitude_error_deg);
   c.finite3(p + "/initial_rate_error_deg_s", s.initial_rate_error_deg_s);
 }

@@ -69,9 +69,9 @@ void expectLikeReference(const QImage& img, const char* name) {
 
 TEST(RenderRegression, OrbitAndSensorViewsMatchTheReferences) {
   const SceneState s = demo().builder.at(demo().mid());
-  ViewSettings orbit;
+  ViewSpec orbit;
   expectLikeReference(renderer().render(s, orbit), "orbit_160x90.png");
-  ViewSettings sensor;
+  ViewSpec sensor;
   sensor.kind = ViewKind::Sensor;
   expectLikeReference(renderer().render(s, sensor), "sensor_160x90.png");
   // The comparison sees a change: the frame a minute after the route differs from the reference.
@@ -99,10 +99,11 @@ TEST(RenderPhysics, SubSolarPointIsLitAndItsAntipodeDark) {
   const Geodetic anti{-sub.lat_rad, sub.lon_rad + M_PI, 0.0};
   for (const auto& [g, lit] : {std::pair{sub, true}, std::pair{anti, false}}) {
     const Eigen::Vector3d p_eci = s.toEci(e.toEcef_m(g));
-    ViewSettings v;
+    ViewSpec v;
     v.kind = ViewKind::Free;
-    v.free_eye_eci_m = p_eci.normalized() * 3e7;
-    s.sat_r_eci_m = -v.free_eye_eci_m;  // the model out of the way, behind the Earth
+    const Eigen::Vector3d eye_eci_m = p_eci.normalized() * 3e7;
+    v.free_eye_eci_m = {eye_eci_m.x(), eye_eci_m.y(), eye_eci_m.z()};
+    s.sat_r_eci_m = -eye_eci_m;  // the model out of the way, behind the Earth
     const QImage img = renderer().render(s, v);
     const auto px = cameraFor(v, s).project(p_eci, img.width(), img.height());
     ASSERT_TRUE(px);
@@ -121,11 +122,12 @@ TEST(RenderFraming, TheWholeEarthFitsAPortraitFrame) {
   const JulianDate2 epoch = *utcToJulianDate(*parseUtcIso8601("2026-06-21T12:00:00Z"));
   SceneState s;
   s.R_eci_from_ecef = EarthRotation(MissionClock(epoch)).R_eci_from_ecef(0.0);
-  ViewSettings v;
+  ViewSpec v;
   v.kind = ViewKind::Free;
-  v.free_eye_eci_m = Eigen::Vector3d(2.2e7, 0, 0);
-  s.sun_eci = v.free_eye_eci_m.normalized();  // the whole face in daylight
-  s.sat_r_eci_m = -v.free_eye_eci_m;          // the model out of the way, behind the Earth
+  const Eigen::Vector3d eye_eci_m(2.2e7, 0, 0);
+  v.free_eye_eci_m = {eye_eci_m.x(), eye_eci_m.y(), eye_eci_m.z()};
+  s.sun_eci = eye_eci_m.normalized();  // the whole face in daylight
+  s.sat_r_eci_m = -eye_eci_m;          // the model out of the way, behind the Earth
   const QSize size(90, 160);
   const QImage img = renderer(size).render(s, v);
   const auto ground = [&](int x, int y) {  // ocean or land: not the sky (2, 2, 8), not a grey star
@@ -145,9 +147,9 @@ TEST(RenderFraming, TheWholeEarthFitsAPortraitFrame) {
       last = x;
     }
   // The limb's projection, a tangent from the eye: the Earth's half width on the screen.
-  const double R = Ellipsoid::wgs84().a_m(), d = v.free_eye_eci_m.norm();
+  const double R = Ellipsoid::wgs84().a_m(), d = eye_eci_m.norm();
   const double sin_a = R / d, cos_a = std::sqrt(1 - sin_a * sin_a);
-  const Eigen::Vector3d limb = v.free_eye_eci_m + (-cos_a * Eigen::Vector3d::UnitX() + sin_a * Eigen::Vector3d::UnitY()) * d * cos_a;
+  const Eigen::Vector3d limb = eye_eci_m + (-cos_a * Eigen::Vector3d::UnitX() + sin_a * Eigen::Vector3d::UnitY()) * d * cos_a;
   const auto px = cameraFor(v, s).project(limb, size.width(), size.height());
   ASSERT_TRUE(px);
   const double half_px = std::abs(px->x() - 0.5 * size.width());
@@ -161,7 +163,7 @@ TEST(RenderFraming, TheWholeEarthFitsAPortraitFrame) {
 TEST(RenderPhysics, FootprintLiesOnTheRouteInTheSensorView) {
   const SceneState s = demo().builder.at(demo().mid());
   ASSERT_FALSE(s.footprints.empty());
-  ViewSettings v;
+  ViewSpec v;
   v.kind = ViewKind::Sensor;
   const QSize size(320, 180);
   const QImage img = renderer(size).render(s, v);
@@ -197,7 +199,7 @@ TEST(RenderPhysics, SatelliteTurnsAsTheAttitude) {
   ASSERT_GT(turn, 3 * M_PI / 180);
   b.sat_r_eci_m = a.sat_r_eci_m;  // same place, same chase camera: only the attitude differs
   b.sat_v_eci_m_s = a.sat_v_eci_m_s;
-  ViewSettings v;
+  ViewSpec v;
   v.kind = ViewKind::Chase;
   v.distance_m = 2.5e6;
   v.satellite_scale_m = 6e5;

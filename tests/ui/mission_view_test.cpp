@@ -2,7 +2,7 @@
 // SceneView's camera from its "view" section, a camera change through the SceneView API or a
 // mouse drag lands in the document as one undo step per gesture, save and reload give the same
 // view, undo restores the previous camera down to "no view section" (written without it).
-// Also the ViewSpec <-> ViewSettings conversion and vizir-cli render's --view rule (withKind).
+// Also the view as the file gives it back (viewAsSaved) and vizir-cli render's --view rule (viewWithKind).
 #include <QApplication>
 #include <QMouseEvent>
 #include <QTemporaryDir>
@@ -12,7 +12,6 @@
 #include "tests/ui/ui_test_support.hpp"
 #include "ui/document/mission_document.hpp"
 #include "ui/main_window/main_window.hpp"
-#include "ui/render/view_spec.hpp"
 #include "ui/view3d/scene_view.hpp"
 #include "ui/view3d/view3d_feature.hpp"
 
@@ -20,8 +19,8 @@ using namespace vizir;
 using namespace vizir::ui;
 
 namespace {
-bool same(const render::ViewSettings& a, const render::ViewSettings& b) {
-  return render::toViewSpec(a) == render::toViewSpec(b);
+bool same(const ViewSpec& a, const ViewSpec& b) {
+  return viewAsSaved(a) == viewAsSaved(b);
 }
 void mouse(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButtons buttons) {
   QMouseEvent e(type, at, w->mapToGlobal(at), Qt::LeftButton, buttons, Qt::NoModifier);
@@ -49,41 +48,41 @@ class MissionViewTest : public QObject {
   }
 
   void conversionIsExactAndDefaultsAgree() {
-    // The core defaults are the renderer's: ViewSettings{} and SceneView's chase distance.
-    QVERIFY(same(render::toViewSettings(defaultViewSpec(ViewKind::Orbit)), render::ViewSettings{}));
-    QCOMPARE(render::toViewSettings(defaultViewSpec(ViewKind::Chase)).distance_m, 2.5e6);
+    // The core defaults are the renderer's: ViewSpec{} and SceneView's chase distance.
+    QVERIFY(same(defaultViewSpec(ViewKind::Orbit), ViewSpec{}));
+    QCOMPARE(defaultViewSpec(ViewKind::Chase).distance_m, 2.5e6);
     ViewSpec free = defaultViewSpec(ViewKind::Free);
     free.free_eye_eci_m = {1.25e7, -2e6, 0.1 + 0.2};
     free.free_up_eci = {0.0, 0.6, 0.8};
     free.azimuth_deg = -12.5;
-    QVERIFY(render::toViewSpec(render::toViewSettings(free)) == free);
+    QVERIFY(viewAsSaved(free) == free);
     // A view that is not free keeps no free camera (the file has no free_* keys for it).
-    render::ViewSettings chase = render::toViewSettings(free);
-    chase.kind = render::ViewKind::Chase;
-    QVERIFY(render::toViewSpec(chase).free_eye_eci_m == defaultViewSpec(ViewKind::Chase).free_eye_eci_m);
+    ViewSpec chase = free;
+    chase.kind = ViewKind::Chase;
+    QVERIFY(viewAsSaved(chase).free_eye_eci_m == defaultViewSpec(ViewKind::Chase).free_eye_eci_m);
   }
 
   void renderViewOptionKeepsTheMissionsCamera() {
-    render::ViewSettings own = render::toViewSettings(defaultViewSpec(ViewKind::Chase));
+    ViewSpec own = defaultViewSpec(ViewKind::Chase);
     own.distance_m = 1.2e6;
     own.azimuth_deg = 40.0;
-    QVERIFY(same(*render::withKind(own, render::ViewKind::Chase), own));  // same kind: kept
-    QVERIFY(same(*render::withKind(own, render::ViewKind::Orbit), render::ViewSettings{}));
-    QVERIFY(!render::withKind(own, render::ViewKind::Free));  // no free camera to use
-    own.kind = render::ViewKind::Free;
-    QVERIFY(same(*render::withKind(own, render::ViewKind::Free), own));
+    QVERIFY(same(*viewWithKind(own, ViewKind::Chase), own));  // same kind: kept
+    QVERIFY(same(*viewWithKind(own, ViewKind::Orbit), ViewSpec{}));
+    QVERIFY(!viewWithKind(own, ViewKind::Free));  // no free camera to use
+    own.kind = ViewKind::Free;
+    QVERIFY(same(*viewWithKind(own, ViewKind::Free), own));
   }
 
   void missionWithoutViewGivesTheDefaultCamera() {
     QVERIFY(w_->openFile(test::demoMissionPath()));
     QVERIFY(!doc()->mission().view);
-    QVERIFY(same(view()->viewSettings(), render::ViewSettings{}));
+    QVERIFY(same(view()->viewSettings(), ViewSpec{}));
     QVERIFY(!doc()->isModified());
   }
 
   void apiChangesOfOneGestureAreOneUndoStep() {
     const int before = doc()->undoStack()->count();
-    render::ViewSettings v = view()->viewSettings();
+    ViewSpec v = view()->viewSettings();
     v.azimuth_deg = 30.0;
     view()->setViewSettings(v);
     v.azimuth_deg = 45.0;
@@ -108,12 +107,12 @@ class MissionViewTest : public QObject {
     // SceneView: azimuth -0.3 deg a pixel right, elevation +0.3 deg a pixel down.
     QCOMPARE(doc()->mission().view->azimuth_deg, az0 - 40 * 0.3);
     QCOMPARE(doc()->mission().view->elevation_deg, el0 + 10 * 0.3);
-    QVERIFY(same(render::toViewSettings(*doc()->mission().view), view()->viewSettings()));
+    QVERIFY(same(*doc()->mission().view, view()->viewSettings()));
   }
 
   void kindChangeIsItsOwnStepAndSavesAndReloads() {
     const int before = doc()->undoStack()->count();
-    render::ViewSettings chase = render::toViewSettings(defaultViewSpec(ViewKind::Chase));
+    ViewSpec chase = defaultViewSpec(ViewKind::Chase);
     chase.elevation_deg = 55.0;
     view()->setViewSettings(chase);
     QCOMPARE(doc()->undoStack()->count(), before + 1);
@@ -122,7 +121,7 @@ class MissionViewTest : public QObject {
     QVERIFY(test::readAll(path).contains("\"view\""));
     // Another mission in between, then the saved one: the view comes back from the file.
     QVERIFY(w_->openFile(test::demoMissionPath()));
-    QVERIFY(same(view()->viewSettings(), render::ViewSettings{}));
+    QVERIFY(same(view()->viewSettings(), ViewSpec{}));
     QVERIFY(w_->openFile(path));
     QVERIFY(doc()->mission().view);
     QVERIFY(same(view()->viewSettings(), chase));
@@ -132,10 +131,10 @@ class MissionViewTest : public QObject {
 
   void undoRestoresThePreviousViews() {
     QVERIFY(w_->openFile(test::demoMissionPath()));
-    render::ViewSettings v = view()->viewSettings();
+    ViewSpec v = view()->viewSettings();
     v.azimuth_deg = 10.0;
     view()->setViewSettings(v);
-    const render::ViewSettings first = view()->viewSettings();
+    const ViewSpec first = view()->viewSettings();
     w_->view3d()->beginViewGesture();
     v.azimuth_deg = 20.0;
     view()->setViewSettings(v);
@@ -145,7 +144,7 @@ class MissionViewTest : public QObject {
     QCOMPARE(doc()->mission().view->azimuth_deg, 10.0);
     doc()->undoStack()->undo();  // back to the file: no view section, the default camera
     QVERIFY(!doc()->mission().view);
-    QVERIFY(same(view()->viewSettings(), render::ViewSettings{}));
+    QVERIFY(same(view()->viewSettings(), ViewSpec{}));
     QVERIFY(!doc()->isModified());
     QVERIFY(!QString::fromStdString(missionToJson(doc()->mission())).contains("\"view\""));
     doc()->undoStack()->redo();
@@ -154,8 +153,8 @@ class MissionViewTest : public QObject {
 
   void freeViewFromAFile() {
     QVERIFY(w_->openFile(QStringLiteral(VIZIR_SOURCE_DIR "/tests/data/valid/demo_free_view.json")));
-    QCOMPARE(int(view()->viewSettings().kind), int(render::ViewKind::Free));
-    QCOMPARE(view()->viewSettings().free_eye_eci_m, Eigen::Vector3d(2.5e7, 1e6, -3e6));
+    QCOMPARE(int(view()->viewSettings().kind), int(ViewKind::Free));
+    QVERIFY(view()->viewSettings().free_eye_eci_m == (std::array<double, 3>{2.5e7, 1e6, -3e6}));
     QVERIFY(!doc()->isModified());
   }
 };

@@ -172,7 +172,7 @@ class SceneViewTest : public QObject {
     SceneView v;
     makeView(v);
     const QImage before = frameAt(v, kT_s, 3);
-    const render::ViewSettings v0 = v.viewSettings();
+    const ViewSpec v0 = v.viewSettings();
     const QPoint p(v.width() / 2, v.barHeight() + 100);
     QSignalSpy changed(&v, &SceneView::viewSettingsChanged);
     QTest::mousePress(&v, Qt::LeftButton, {}, p);
@@ -217,7 +217,7 @@ class SceneViewTest : public QObject {
     QTest::keyClick(box, Qt::Key_Down);  // chase
     QTest::keyClick(box, Qt::Key_Down);  // sensor
     QCOMPARE(box->currentText(), QStringLiteral("sensor"));
-    QCOMPARE(v.viewSettings().kind, render::ViewKind::Sensor);
+    QCOMPARE(v.viewSettings().kind, ViewKind::Sensor);
     const QImage sensor = frameAt(v, kT_s);
     keep(sensor, "sensor");
     const double diff = test::compareImages(orbit, sensor, 48).fractionOver;

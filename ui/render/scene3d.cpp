@@ -109,7 +109,7 @@ bool Scene3D::texturesSettled() const {
   return true;
 }
 
-void Scene3D::update(const SceneState& s, const ViewSettings& view, double aspect,
+void Scene3D::update(const SceneState& s, const ViewSpec& view, double aspect,
                      Qt3DRender::QCamera* camera) {
   // Earth: ECI <- ECEF <- diag(a, a, b) <- Qt sphere (ECEF = (x, -z, y)).
   Eigen::Matrix3d P;

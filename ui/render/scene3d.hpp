@@ -10,7 +10,7 @@
 #include "ui/render/materials.hpp"
 #include "ui/render/scene_state.hpp"
 #include "ui/render/vertex_set.hpp"
-#include "ui/render/view_settings.hpp"
+#include "ui/render/camera_setup.hpp"
 
 namespace Qt3DCore {
 class QTransform;
@@ -32,7 +32,7 @@ class Scene3D {
   /// The Earth's images are uploaded (or failed to load): frames from now on are complete.
   bool texturesSettled() const;
 
-  void update(const SceneState& s, const ViewSettings& view, double aspect,
+  void update(const SceneState& s, const ViewSpec& view, double aspect,
               Qt3DRender::QCamera* camera);
 
  private:

@@ -111,7 +111,7 @@ void SceneRenderer::resize(QSize size) {
   d_->depth->setSize(size.width(), size.height());
 }
 
-void SceneRenderer::renderAsync(const SceneState& scene, const ViewSettings& view,
+void SceneRenderer::renderAsync(const SceneState& scene, const ViewSpec& view,
                                 std::function<void(QImage)> done) {
   if (d_->busy) {  // keep only the newest request
     d_->pending = [this, scene, view, done]() { renderAsync(scene, view, done); };
@@ -151,7 +151,7 @@ void SceneRenderer::pump() {  // frames until the capture completed (its slot cl
 
 bool SceneRenderer::texturesSettled() const { return d_->scene->texturesSettled(); }
 
-QImage SceneRenderer::render(const SceneState& scene, const ViewSettings& view) {
+QImage SceneRenderer::render(const SceneState& scene, const ViewSpec& view) {
   // The Earth's images load asynchronously: the first frames are rendered until they are
   // uploaded, then once more (a frame drawn with them), so every frame returned is complete
   // whatever the machine's load (at most 30 s of waiting).

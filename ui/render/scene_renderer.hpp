@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "ui/render/scene_state.hpp"
-#include "ui/render/view_settings.hpp"
+#include "ui/render/camera_setup.hpp"
 
 namespace vizir::render {
 
@@ -36,10 +36,10 @@ class SceneRenderer : public QObject {
   void resize(QSize size);
 
   /// Renders and waits (runs a local event loop until the capture completes).
-  QImage render(const SceneState& scene, const ViewSettings& view);
+  QImage render(const SceneState& scene, const ViewSpec& view);
   /// Starts a frame; `done` is called on this thread with the image. One frame at a time:
   /// a request while another is pending replaces it once the first completes.
-  void renderAsync(const SceneState& scene, const ViewSettings& view,
+  void renderAsync(const SceneState& scene, const ViewSpec& view,
                    std::function<void(QImage)> done);
 
   /// The Earth's images are uploaded: frames from now on are complete (the first ones of a new

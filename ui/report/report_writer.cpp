@@ -26,7 +26,6 @@
 #include "ui/render/overlay.hpp"
 #include "ui/render/scene_builder.hpp"
 #include "ui/render/scene_renderer.hpp"
-#include "ui/render/view_spec.hpp"
 
 namespace vizir::ui {
 namespace {
@@ -201,7 +200,7 @@ void writeReport(const ComputeResultPtr& result, const std::string& mission_path
     builder = std::make_unique<render::SceneBuilder>(mission, plan, result->span_t0_s, result->span_t1_s);
     renderer = std::make_unique<render::SceneRenderer>(picture);
   }
-  const render::ViewSettings view = render::viewSettingsOf(mission);
+  const ViewSpec view = missionView(mission);
   int done = 0;
   for (const RouteFigures& f : figures) {
     progress(double(done++) / std::max<size_t>(1, figures.size()), "route " + std::to_string(f.route_index));

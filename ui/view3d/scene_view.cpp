@@ -16,21 +16,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mission/mission_names.hpp"
 #include "ui/render/overlay.hpp"
 #include "ui/render/scene_renderer.hpp"
 
 namespace vizir::ui {
 namespace {
 
-constexpr render::ViewKind kViews[] = {render::ViewKind::Orbit, render::ViewKind::Chase,
-                                       render::ViewKind::Sensor, render::ViewKind::Free};
+constexpr ViewKind kViews[] = {ViewKind::Orbit, ViewKind::Chase, ViewKind::Sensor, ViewKind::Free};
 
-render::ViewSettings defaultsFor(render::ViewKind kind) {
-  render::ViewSettings v;
-  v.kind = kind;
-  if (kind == render::ViewKind::Chase) v.distance_m = 2.5e6;
-  return v;
-}
+Eigen::Vector3d eigen(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
+std::array<double, 3> array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
@@ -42,7 +38,7 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), gl_(render::openGlAvail
   row->setContentsMargins(4, 2, 4, 2);
   viewBox_ = new QComboBox(bar_);
   viewBox_->setObjectName(QStringLiteral("viewKindBox"));
-  for (render::ViewKind k : kViews) viewBox_->addItem(tr(render::toString(k)));
+  for (ViewKind k : kViews) viewBox_->addItem(tr(toString(k)));
   viewBox_->setToolTip(tr("Camera: Earth-centred orbit, chase behind the satellite, through the "
                           "sensor, or free (stays where you put it)"));
   driveBox_ = new QComboBox(bar_);
@@ -68,12 +64,12 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), gl_(render::openGlAvail
   column->addStretch(1);
 
   connect(viewBox_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
-    render::ViewSettings v = defaultsFor(kViews[i]);
-    if (v.kind == render::ViewKind::Free && !frame_.main.orbit_eci_m.empty()) {
+    ViewSpec v = defaultViewSpec(kViews[i]);
+    if (v.kind == ViewKind::Free && !frame_.main.orbit_eci_m.empty()) {
       const render::CameraSetup c = render::cameraFor(view_, frame_.main);  // start where we are
-      v.free_eye_eci_m = c.eye_m;
-      v.free_centre_eci_m = c.centre_m;
-      v.free_up_eci = c.up;
+      v.free_eye_eci_m = array(c.eye_m);
+      v.free_centre_eci_m = array(c.centre_m);
+      v.free_up_eci = array(c.up);
       v.fov_deg = c.fov_deg;
     }
     setViewSettings(v);
@@ -102,7 +98,7 @@ bool SceneView::sideBySide() const { return telemetry_ && besideBox_->isChecked(
 
 void SceneView::setSideBySide(bool on) { besideBox_->setChecked(on); }
 
-void SceneView::setViewSettings(const render::ViewSettings& view) {
+void SceneView::setViewSettings(const ViewSpec& view) {
   view_ = view;
   viewBox_->setCurrentIndex(int(std::find(std::begin(kViews), std::end(kViews), view.kind) -
                                 std::begin(kViews)));
@@ -284,16 +280,16 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
   if (!(e->buttons() & Qt::LeftButton)) return;
   const QPoint d = e->position().toPoint() - lastMouse_;
   lastMouse_ = e->position().toPoint();
-  render::ViewSettings v = view_;
-  if (v.kind == render::ViewKind::Free) {  // turn the eye about the centre
-    const Eigen::Vector3d back = v.free_eye_eci_m - v.free_centre_eci_m;
-    const Eigen::Vector3d up = v.free_up_eci.normalized();
+  ViewSpec v = view_;
+  if (v.kind == ViewKind::Free) {  // turn the eye about the centre
+    const Eigen::Vector3d centre = eigen(v.free_centre_eci_m), back = eigen(v.free_eye_eci_m) - centre;
+    const Eigen::Vector3d up = eigen(v.free_up_eci).normalized();
     const Eigen::Vector3d right = back.cross(up).normalized();
     const Eigen::Matrix3d turn =
         (Eigen::AngleAxisd(-d.x() * 0.005, up) * Eigen::AngleAxisd(d.y() * 0.005, right)).toRotationMatrix();
-    v.free_eye_eci_m = v.free_centre_eci_m + turn * back;
-    v.free_up_eci = turn * up;
-  } else if (v.kind != render::ViewKind::Sensor) {
+    v.free_eye_eci_m = array(centre + turn * back);
+    v.free_up_eci = array(turn * up);
+  } else if (v.kind != ViewKind::Sensor) {
     v.azimuth_deg = std::remainder(v.azimuth_deg - d.x() * 0.3, 360.0);
     v.elevation_deg = std::clamp(v.elevation_deg + d.y() * 0.3, -89.0, 89.0);
   } else {
@@ -302,18 +298,18 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
   setViewSettings(v);
 }
 
-void SceneView::mouseDoubleClickEvent(QMouseEvent*) { setViewSettings(defaultsFor(view_.kind)); }
+void SceneView::mouseDoubleClickEvent(QMouseEvent*) { setViewSettings(defaultViewSpec(view_.kind)); }
 
 void SceneView::wheelEvent(QWheelEvent* e) {
   const double f = std::pow(0.9, e->angleDelta().y() / 120.0);
-  render::ViewSettings v = view_;
+  ViewSpec v = view_;
   switch (v.kind) {
-    case render::ViewKind::Sensor: v.sensor_fov_deg = std::clamp(v.sensor_fov_deg * f, 0.05, 60.0); break;
-    case render::ViewKind::Free:
-      v.free_eye_eci_m = v.free_centre_eci_m + (v.free_eye_eci_m - v.free_centre_eci_m) * f;
+    case ViewKind::Sensor: v.sensor_fov_deg = std::clamp(v.sensor_fov_deg * f, 0.05, 60.0); break;
+    case ViewKind::Free:
+      v.free_eye_eci_m = array(eigen(v.free_centre_eci_m) + (eigen(v.free_eye_eci_m) - eigen(v.free_centre_eci_m)) * f);
       break;
-    case render::ViewKind::Orbit: v.distance_m = std::clamp(v.distance_m * f, 7.5e6, 3e8); break;
-    case render::ViewKind::Chase: v.distance_m = std::clamp(v.distance_m * f, 1e4, 3e7); break;
+    case ViewKind::Orbit: v.distance_m = std::clamp(v.distance_m * f, 7.5e6, 3e8); break;
+    case ViewKind::Chase: v.distance_m = std::clamp(v.distance_m * f, 1e4, 3e7); break;
   }
   setViewSettings(v);
   e->accept();

@@ -15,7 +15,7 @@
 #include <QWidget>
 #include <memory>
 
-#include "ui/render/view_settings.hpp"
+#include "ui/render/camera_setup.hpp"
 #include "ui/view3d/scene_source.hpp"
 
 class QCheckBox;
@@ -37,8 +37,8 @@ class SceneView : public QWidget {
 
   /// False on a platform without OpenGL (the view shows why).
   bool openGlAvailable() const { return gl_; }
-  const render::ViewSettings& viewSettings() const { return view_; }
-  void setViewSettings(const render::ViewSettings& view);
+  const ViewSpec& viewSettings() const { return view_; }
+  void setViewSettings(const ViewSpec& view);
   render::SceneDrive drive() const;
   bool sideBySide() const;
   /// The last frame shown (both panes composed), for tests and screenshots.
@@ -91,7 +91,7 @@ class SceneView : public QWidget {
   ComputeResultPtr pendingResult_;
   quint64 resultGeneration_ = 0, inflightGeneration_ = 0;  ///< the source is made from it with the next frame
   std::shared_ptr<const TelemetryReplay> telemetry_;
-  render::ViewSettings view_;
+  ViewSpec view_;
   double t_s_ = 0.0;
   bool busy_ = false, dirty_ = false, complete_ = false;
   QFutureWatcher<SceneFrame> watcher_;

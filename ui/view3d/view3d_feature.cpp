@@ -10,7 +10,6 @@
 #include "ui/document/mission_document.hpp"
 #include "ui/main_window/dock_action.hpp"
 #include "ui/main_window/main_window.hpp"
-#include "ui/render/view_spec.hpp"
 #include "ui/telemetry/telemetry_feature.hpp"
 #include "ui/telemetry/telemetry_session.hpp"
 #include "ui/timeline/time_source.hpp"
@@ -52,8 +51,8 @@ bool View3DFeature::eventFilter(QObject* watched, QEvent* event) {
 }
 
 void View3DFeature::takeMissionView() {
-  const render::ViewSettings v = render::viewSettingsOf(doc_->mission());
-  if (render::toViewSpec(view_->viewSettings()) == render::toViewSpec(v)) return;
+  const ViewSpec v = missionView(doc_->mission());
+  if (viewAsSaved(view_->viewSettings()) == viewAsSaved(v)) return;
   applying_ = true;
   view_->setViewSettings(v);
   applying_ = false;
@@ -61,7 +60,7 @@ void View3DFeature::takeMissionView() {
 
 void View3DFeature::storeView() {
   if (applying_) return;
-  const ViewSpec spec = render::toViewSpec(view_->viewSettings());
+  const ViewSpec spec = viewAsSaved(view_->viewSettings());
   const auto& current = doc_->mission().view;
   if (current && *current == spec) return;
   // The view's own limits keep its camera valid; a camera the file could not load back is

@@ -22,13 +22,13 @@
 #include "core/io/temp_registry.hpp"
 #include "core/mission/mission_limits.hpp"
 #include "core/mission/mission_json.hpp"
+#include "core/mission/mission_names.hpp"
 #include "core/util/errors.hpp"
 #include "ui/render/overlay.hpp"
 #include "ui/render/osmesa_earth_baseline.hpp"
 #include "ui/render/scene3d.hpp"
 #include "ui/render/scene_builder.hpp"
 #include "ui/render/scene_renderer.hpp"
-#include "ui/render/view_spec.hpp"
 
 namespace vizir::cli {
 namespace {
@@ -61,12 +61,12 @@ void finishFrame(QImage img, render::SceneState scene, std::string path) {
 // The mission's view (its "view" section, else the orbit view); --view KIND replaces the kind,
 // with the mission's camera values when it names the mission's kind, the kind's defaults
 // otherwise. A free view needs its camera, so --view free only with a mission's free view.
-render::ViewSettings viewFor(const Mission& mission, const std::optional<std::string>& option) {
-  const render::ViewSettings own = render::viewSettingsOf(mission);
+ViewSpec viewFor(const Mission& mission, const std::optional<std::string>& option) {
+  const ViewSpec own = missionView(mission);
   if (!option) return own;
-  const auto kind = render::viewKindFromString(*option);
+  const auto kind = viewKindFromString(*option);
   if (!kind) throw InputError("--view '" + *option + "': expected orbit, chase, sensor or free");
-  const auto view = render::withKind(own, *kind);
+  const auto view = viewWithKind(own, *kind);
   if (!view)
     throw InputError("--view free: the mission has no free view (its \"view\" section of kind "
                      "free gives the camera: free_eye_eci_m, free_centre_eci_m, free_up_eci)");
@@ -83,7 +83,7 @@ int runRender(const std::vector<std::string>& argv) {
   const Mission mission = loadMissionWithRoutes(args.positional()[0]);
   const double fps = args.number("fps", 25.0, 0.01, 240.0);
   const QSize size = parseSize("size", args.value("size").value_or("1280x720"));
-  const render::ViewSettings view = viewFor(mission, args.value("view"));
+  const ViewSpec view = viewFor(mission, args.value("view"));
   const fs::path out_dir = args.require("out");
   if (out_dir.empty()) throw InputError("option --out: the folder name is empty");
   if (fs::exists(out_dir) && !fs::is_directory(out_dir))

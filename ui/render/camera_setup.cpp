@@ -1,4 +1,4 @@
-#include "ui/render/view_settings.hpp"
+#include "ui/render/camera_setup.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -6,25 +6,11 @@
 #include "core/math/angles.hpp"
 
 namespace vizir::render {
-std::optional<ViewKind> viewKindFromString(const std::string& s) {
-  if (s == "orbit") return ViewKind::Orbit;
-  if (s == "chase") return ViewKind::Chase;
-  if (s == "sensor") return ViewKind::Sensor;
-  if (s == "free") return ViewKind::Free;
-  return std::nullopt;
-}
+namespace {
+Eigen::Vector3d eigen(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
+}  // namespace
 
-const char* toString(ViewKind v) {
-  switch (v) {
-    case ViewKind::Orbit: return "orbit";
-    case ViewKind::Chase: return "chase";
-    case ViewKind::Sensor: return "sensor";
-    case ViewKind::Free: return "free";
-  }
-  return "?";
-}
-
-CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
+CameraSetup cameraFor(const ViewSpec& view, const SceneState& s) {
   CameraSetup c;
   c.fov_deg = view.fov_deg;
   const Eigen::Vector3d r = s.sat_r_eci_m.normalized();
@@ -63,9 +49,9 @@ CameraSetup cameraFor(const ViewSettings& view, const SceneState& s) {
       break;
     }
     case ViewKind::Free:
-      c.eye_m = view.free_eye_eci_m;
-      c.centre_m = view.free_centre_eci_m;
-      c.up = view.free_up_eci;
+      c.eye_m = eigen(view.free_eye_eci_m);
+      c.centre_m = eigen(view.free_centre_eci_m);
+      c.up = eigen(view.free_up_eci);
       c.near_m = 1e4;
       break;
   }

@@ -340,7 +340,7 @@ RC_GTEST_PROP(ScenarioProperty, RandomValidMissionsRoundTrip, ()) {
   if (*rc::gen::arbitrary<bool>()) m.spacecraft.max_rate_deg_s = *inRange(0.1, 10.0);
   if (*rc::gen::arbitrary<bool>()) m.controller.k_a_N_m = *inRange(1e-3, 1.0);
   if (m.controller.k_a_N_m) m.controller.k_w_N_m_s = *inRange(1e-3, 1.0);
-  m.simulation.step_s = *inRange(1e-3, 0.1);
+  m.simulation.step_s = m.controller.period_s / *rc::gen::inRange(1, 101);  // a whole number a period
   const int n_routes = *rc::gen::inRange(0, 5);
   double t_s = *inRange(0.0, 100.0);
   for (int i = 0; i < n_routes; ++i) {

@@ -51,6 +51,8 @@
 #include "ui/panels/mission_summary_panel.hpp"
 #include "ui/panels/route_panel.hpp"
 #include "ui/panels/route_table.hpp"
+#include "ui/map/map_layers_menu.hpp"
+#include "ui/targets/targets_feature.hpp"
 #include "ui/telemetry/telemetry_feature.hpp"
 #include "ui/view3d/view3d_feature.hpp"
 #include "ui/timeline/time_source.hpp"
@@ -64,7 +66,7 @@ namespace {
 const char* const kGeometryKey = "mainWindow/geometry";
 const char* const kStateKey = "mainWindow/state";
 // Bump when docks or tool bars change so an old saved state is not applied to a new layout.
-constexpr int kLayoutVersion = 5;
+constexpr int kLayoutVersion = 6;
 
 /// The platform's bindings of `standard` followed by those of `extra` it lacks.
 QList<QKeySequence> withKeys(QKeySequence::StandardKey standard, std::initializer_list<QKeyCombination> extra) {
@@ -112,6 +114,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   createComputation();
   telemetry_ = new TelemetryFeature(this, fileMenu_, importAct_, viewMenu_);
   view3d_ = new View3DFeature(this, viewMenu_);
+  targets_ = new TargetsFeature(this, fileMenu_, importAct_, viewMenu_);
 
   connect(doc_, &MissionDocument::pathChanged, this, [this] { updateTitle(); updateFileLabel(); });
   connect(doc_, &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });
@@ -317,6 +320,7 @@ void MainWindow::createDocks() {
   viewMenu_->addAction(showDockAction(imvDock));
   viewMenu_->addAction(showDockAction(imvMapsDock));
   viewMenu_->addSeparator();
+  addMapLayersMenu(viewMenu_, map_);
   viewMenu_->addAction(fileToolBar_->toggleViewAction());
   viewMenu_->addAction(routeToolBar_->toggleViewAction());
 }

@@ -1,8 +1,8 @@
 // The application window: File (New, Open, Open Recent, Save, Save As, GeoJSON import/export,
-// Quit), Edit (undo, redo), Routes (draw tools), Compute, View (docks and tool bars), Help; the
-// map in the centre; on the right the planning docks (mission summary, selected route, parameter
-// forms) over the messages, under the map the results (plots, image motion, IMV maps, 3D view,
-// telemetry), the timeline along the bottom; a status bar with the file (or, while a drawing
+// Quit), Edit (undo, redo), Routes (draw tools), Compute, View (docks, map layers, tool bars),
+// Help; the map in the centre; on the right the planning docks (mission summary, selected route,
+// parameter forms) over the messages, under the map the results (plots, image motion, IMV maps,
+// 3D view, telemetry, targets), the timeline along the bottom; a status bar with the file (or, while a drawing
 // tool is active, what a click and the keys do), the computation's progress and a cancel button,
 // the cursor's lat/lon and the mission time. The first window fills the screen; later ones
 // restore the saved layout. Owns the document, its Autosaver, the computation controller and the
@@ -37,6 +37,7 @@ class MissionFormPanel;
 class PlotsPanel;
 class MissionDocument;
 class RoutePanel;
+class TargetsFeature;
 class TelemetryFeature;
 class View3DFeature;
 class TimeSource;
@@ -63,6 +64,8 @@ class MainWindow : public QMainWindow {
   /// File > Open Telemetry…, the Telemetry dock and its session (ui/telemetry).
   TelemetryFeature* telemetry() const { return telemetry_; }
   View3DFeature* view3d() const { return view3d_; }
+  /// File > Load Targets…, the Targets dock, opportunities and plan (ui/targets).
+  TargetsFeature* targets() const { return targets_; }
 
   MissionDocument* document() const { return doc_; }
   MissionSummaryPanel* summaryPanel() const { return summary_; }
@@ -155,6 +158,7 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu_ = nullptr;
   TelemetryFeature* telemetry_ = nullptr;
   View3DFeature* view3d_ = nullptr;
+  TargetsFeature* targets_ = nullptr;
   QLabel* fileLabel_ = nullptr;
   QLabel* hintLabel_ = nullptr;
   QLabel* cursorLabel_ = nullptr;

@@ -79,6 +79,11 @@ void MapModel::select(int route, int point) {
   emit changed();
 }
 
+void MapModel::setTargetStatuses(const std::vector<TargetStatus>& status) {
+  targetStatuses_ = status;
+  emit changed();
+}
+
 void MapModel::updateInstant() {
   subSolar_.reset();
   footprint_.clear();

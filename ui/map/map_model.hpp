@@ -1,7 +1,8 @@
 // What the map shows, independent of how it is drawn: the mission's routes (the document's
 // current points, so edits appear at once), the latest computation (ground track, traces,
 // swaths), the current time with what belongs to it (sub-solar point, each array's footprint,
-// the swath swept so far) and the selection. The painter reads it; the widget edits the view.
+// the swath swept so far), the selection and the targets' verdicts. The painter reads it; the
+// widget edits the view.
 #pragma once
 
 #include <QImage>
@@ -13,6 +14,7 @@
 #include "ui/map/map_view.hpp"
 #include "core/planning/route_curvature_marks.hpp"
 #include "core/planning/route_visibility.hpp"
+#include "ui/targets/target_verdicts.hpp"
 #include "ui/worker/guidance_worker.hpp"
 
 namespace vizir::ui {
@@ -61,6 +63,8 @@ class MapModel : public QObject {
   /// three points or more), for the current points (the preview while dragging). Computed when
   /// the mission, the result or a preview changes, never while painting.
   const std::optional<RouteCurvatureMarks>& curvatureMarks(int route) const;
+  /// Each mission target's verdict for the Targets layer (the Targets dock's latest result).
+  const std::vector<TargetStatus>& targetStatuses() const { return targetStatuses_; }
   /// t snapped into the nearest window in which `points` are seen (t itself when none).
   double snapStart(const std::vector<LatLonDeg>& points, double height_m, double t_s) const;
   /// The start of a route being drawn (core/planning/route_start.hpp: the visibility window
@@ -73,6 +77,7 @@ class MapModel : public QObject {
   void setResult(const vizir::ui::ComputeResultPtr& r);
   void setTime(double t_s);
   void select(int route, int point = -1);
+  void setTargetStatuses(const std::vector<vizir::ui::TargetStatus>& status);
 
  signals:
   void changed();
@@ -101,6 +106,7 @@ class MapModel : public QObject {
   std::vector<LatLonDeg> preview_;
   Visibility visibility_;
   std::vector<std::optional<RouteCurvatureMarks>> curvature_;
+  std::vector<TargetStatus> targetStatuses_;
 };
 
 }  // namespace vizir::ui

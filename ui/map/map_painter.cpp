@@ -7,6 +7,8 @@
 
 #include "ui/map/map_model.hpp"
 #include "ui/map/map_view.hpp"
+#include "ui/map/map_wrap.hpp"
+#include "ui/map/targets_layer.hpp"
 
 namespace vizir::ui {
 namespace {
@@ -22,50 +24,6 @@ const QColor kTrace(40, 230, 255);
 const QColor kSwath(40, 230, 255, 70);
 const QColor kFootprint(255, 60, 220);
 const QColor kWindow(60, 220, 90, 150);
-
-/// A polyline in screen pixels with longitudes unwrapped (no jump of more than 180 degrees),
-/// plus its longitude range for wrapOffsets.
-struct Unwrapped {
-  QPolygonF poly;
-  double lon_min = 1e9, lon_max = -1e9;
-};
-
-template <class Pts, class Lat, class Lon>
-Unwrapped unwrap(const MapView& v, const Pts& pts, Lat lat, Lon lon) {
-  Unwrapped u;
-  double prev = 0.0;
-  bool first = true;
-  for (const auto& q : pts) {
-    double l = lon(q);
-    if (!first) {
-      while (l - prev > 180.0) l -= 360.0;
-      while (l - prev < -180.0) l += 360.0;
-    }
-    first = false;
-    prev = l;
-    u.lon_min = std::min(u.lon_min, l);
-    u.lon_max = std::max(u.lon_max, l);
-    u.poly << v.toScreen(lat(q), l);
-  }
-  return u;
-}
-
-template <class Pts>
-Unwrapped unwrapGeo(const MapView& v, const Pts& pts) {
-  return unwrap(v, pts, [](const auto& q) { return q.lat_deg; },
-                [](const auto& q) { return q.lon_deg; });
-}
-
-/// Calls draw() once per visible copy, the painter shifted by the copy's 360-degree offset.
-template <class F>
-void forEachCopy(QPainter& p, const MapView& v, double lon_min, double lon_max, F draw) {
-  for (double off : v.wrapOffsets(lon_min, lon_max)) {
-    p.save();
-    p.translate(off / v.degPerPx(), 0.0);
-    draw();
-    p.restore();
-  }
-}
 
 void drawBackground(QPainter& p, const MapView& v, const MapModel& m) {
   p.fillRect(QRectF(QPointF(0, 0), v.size()), QColor(8, 8, 16));
@@ -389,6 +347,7 @@ void paintMap(QPainter& p, const MapView& v, const MapModel& m, const MapPaintOp
     if (o.groundTrack) drawVisibility(p, v, m);
   }
   drawRoutes(p, v, m);
+  if (o.targets) drawTargets(p, v, m.mission().targets, m.targetStatuses());
   drawCaption(p, v, m);
   p.restore();
 }

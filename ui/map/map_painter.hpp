@@ -4,7 +4,8 @@
 // field of regard), the swath swept so far and each array's footprint now; for the selected
 // route, the ground track's visibility windows (thick green, with their times) and its points
 // and segments coloured by off-nadir angle (offNadirColour); spans of curve routes beyond the
-// curvature limit (MapModel::curvatureMarks) thick red, and the worst one named in the caption.
+// curvature limit (MapModel::curvatureMarks) thick red, and the worst one named in the caption;
+// the mission's targets coloured by their verdicts (targets_layer.hpp).
 #pragma once
 
 #include <QColor>
@@ -22,6 +23,7 @@ struct MapPaintOptions {
   bool night = true;
   bool groundTrack = true;
   bool swath = true;
+  bool targets = true;  ///< the Targets layer (targets_layer.hpp)
 };
 
 /// Share of the field of regard beyond which a route turns amber.

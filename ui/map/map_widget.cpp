@@ -34,7 +34,12 @@ MapWidget::MapWidget(MapModel* model, MapRouteEditor* editor, QWidget* parent)
 
 void MapWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);
-  paintMap(p, view_, *model_);
+  paintMap(p, view_, *model_, options_);
+}
+
+void MapWidget::setPaintOptions(const MapPaintOptions& options) {
+  options_ = options;
+  update();
 }
 
 void MapWidget::resizeEvent(QResizeEvent*) {

@@ -7,6 +7,7 @@
 
 #include <QWidget>
 
+#include "ui/map/map_painter.hpp"
 #include "ui/map/map_view.hpp"
 
 namespace vizir::ui {
@@ -30,6 +31,9 @@ class MapWidget : public QWidget {
   void fitToRoutes();
   /// The user has pressed on, dragged or zoomed the map: it stays where it is.
   bool touched() const { return touched_; }
+  /// The layers drawn (View > Map Layers).
+  const MapPaintOptions& paintOptions() const { return options_; }
+  void setPaintOptions(const MapPaintOptions& options);
 
  signals:
   void cursorMoved(double lat_deg, double lon_deg);
@@ -53,6 +57,7 @@ class MapWidget : public QWidget {
   MapModel* model_;
   MapRouteEditor* editor_;
   MapView view_;
+  MapPaintOptions options_;
   bool touched_ = false;
   bool panning_ = false;
   QPointF lastPos_;

@@ -74,67 +74,20 @@ std::vector<Discrepancy> discrepanciesAgainst(const TelemetryReplay& replay, con
 }
 
 TelemetrySession::TelemetrySession(QObject* parent)
-    : QObject(parent), discrepancies_(std::make_shared<std::vector<Discrepancy>>()) {}
+    : QObject(parent),
+      discrepancies_(std::make_shared<std::vector<Discrepancy>>()),
+      job_(new BackgroundJob(this)) {
+  connect(job_, &BackgroundJob::busyChanged, this, &TelemetrySession::busyChanged);
+  connect(job_, &BackgroundJob::progressed, this, &TelemetrySession::progressed);
+  connect(job_, &BackgroundJob::cancelled, this, &TelemetrySession::cancelled);
+}
 
 TelemetrySession::~TelemetrySession() {
-  cancel();
-  waitForWorker();
+  job_->cancel();
+  job_->wait();
 }
 
-void TelemetrySession::waitForWorker() {
-  if (worker_) worker_->wait();
-}
-
-void TelemetrySession::cancel() {
-  if (cancel_) cancel_->store(true);
-}
-
-void TelemetrySession::setBusy(bool busy) {
-  if (busy == busy_) return;
-  busy_ = busy;
-  emit busyChanged(busy);
-}
-
-void TelemetrySession::run(std::function<void(const Progress& progress)> work, std::function<void()> done) {
-  waitForWorker();  // one at a time
-  setBusy(true);
-  auto flag = std::make_shared<std::atomic<bool>>(false);
-  cancel_ = flag;
-  const int job = ++job_;
-  worker_ = QThread::create([this, flag, job, work = std::move(work), done = std::move(done)] {
-    Progress progress;
-    progress.cancel = flag.get();
-    int shown = -1;  // in 1/1000: the GUI thread gets an event per step and stage, not per call
-    std::string shown_stage;
-    progress.report = [this, &shown, &shown_stage](double f, const std::string& stage) {
-      const double clamped = std::clamp(f, 0.0, 1.0);
-      const int now = static_cast<int>(clamped * 1000.0);
-      if (now == shown && stage == shown_stage) return;
-      shown = now;
-      shown_stage = stage;
-      const QString text = QString::fromStdString(stage);
-      QMetaObject::invokeMethod(this, [this, clamped, text] { emit progressed(clamped, text); },
-                                Qt::QueuedConnection);
-    };
-    bool cancelled = false;
-    try {
-      work(progress);
-    } catch (const Cancelled&) {
-      cancelled = true;
-    }
-    // On the GUI thread; a cancel() that came after the work's last check still cancels.
-    QMetaObject::invokeMethod(this, [this, flag, job, cancelled, done] {
-      if (job == job_) setBusy(false);  // not when a newer work has started meanwhile
-      if (cancelled || flag->load()) {
-        emit this->cancelled();
-        return;
-      }
-      done();
-    }, Qt::QueuedConnection);
-  });
-  connect(worker_, &QThread::finished, worker_, &QObject::deleteLater);
-  worker_->start();
-}
+void TelemetrySession::cancel() { job_->cancel(); }
 
 namespace {
 
@@ -153,7 +106,7 @@ void TelemetrySession::load(const QString& path, ComputeResultPtr result,
   result_ = result;
   const std::optional<Eigen::Quaterniond> mount = result ? mountOf(result) : mount_without_result;
   auto out = std::make_shared<Outcome>();
-  run(
+  job_->run(
       [path, result, mount, out](const Progress& progress) {
         try {
           progress(0.0, "reading");
@@ -195,7 +148,7 @@ void TelemetrySession::setResult(ComputeResultPtr result) {
   // mount: with another mount the body attitude is another one, so the replay is rebuilt.
   const bool rebuild = raw && !(replay_mount_ && mount && replay_mount_->coeffs() == mount->coeffs());
   auto out = std::make_shared<Outcome>();
-  run(
+  job_->run(
       [replay, raw, rebuild, result, mount, out](const Progress& progress) {
         try {
           out->replay = rebuild ? replayOf(*raw, mount, part(progress, 0.0, 0.8)) : replay;

@@ -10,15 +10,13 @@
 #pragma once
 
 #include <QObject>
-#include <QPointer>
 #include <QStringList>
-#include <QThread>
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "ui/telemetry/telemetry_view_state.hpp"
+#include "ui/worker/background_job.hpp"
 #include "ui/worker/guidance_worker.hpp"
 
 namespace vizir::ui {
@@ -42,7 +40,7 @@ class TelemetrySession : public QObject {
   void cancel();
 
   bool isLoaded() const { return replay_ != nullptr; }
-  bool isBusy() const { return busy_; }
+  bool isBusy() const { return job_->isBusy(); }
   QString path() const { return path_; }
   const std::shared_ptr<const TelemetryReplay>& replay() const { return replay_; }
   const std::vector<Discrepancy>& discrepancies() const { return *discrepancies_; }
@@ -57,13 +55,6 @@ class TelemetrySession : public QObject {
   void progressed(double fraction, const QString& stage);
 
  private:
-  /// Runs `work` on a worker thread with a fresh cancel flag (after the previous work, waited
-  /// for); `progress` forwards to progressed() and throws Cancelled once cancel() is called.
-  /// Then, on this thread, `done` unless cancelled (then cancelled()).
-  void run(std::function<void(const Progress& progress)> work, std::function<void()> done);
-  void waitForWorker();
-  void setBusy(bool busy);
-
   QString path_;
   ComputeResultPtr result_;
   std::shared_ptr<const TelemetryReplay> replay_;
@@ -72,10 +63,7 @@ class TelemetrySession : public QObject {
   std::shared_ptr<const Telemetry> camera_telemetry_;
   std::optional<Eigen::Quaterniond> replay_mount_;
   std::shared_ptr<const std::vector<Discrepancy>> discrepancies_;
-  QPointer<QThread> worker_;
-  std::shared_ptr<std::atomic<bool>> cancel_;  ///< the running work's flag
-  int job_ = 0;                                ///< the latest work's number
-  bool busy_ = false;
+  BackgroundJob* job_;  ///< the worker thread: one work at a time, cancel, progress
 };
 
 /// The discrepancies of `replay` against every route of `result` with guidance (at most

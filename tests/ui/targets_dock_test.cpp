@@ -228,8 +228,9 @@ class TargetsDockTest : public QObject {
                                     QString::fromStdString(u.reason));
       QVERIFY2(messages.contains(line), qPrintable(line));
       QCOMPARE(w_->mapModel()->targetStatuses()[u.target].verdict, TargetVerdict::NotPlanned);
-      QVERIFY(dock()->targetsTable()->item(u.target, TargetsDockWidget::kStatus)->text().startsWith(
-          QStringLiteral("not planned")));
+      const QTableWidgetItem* status = dock()->targetsTable()->item(u.target, TargetsDockWidget::kStatus);
+      QCOMPARE(status->text(), QStringLiteral("not planned"));
+      QVERIFY(status->toolTip().endsWith(QString::fromStdString(u.reason)));
     }
     for (int k : core.route_targets)
       QCOMPARE(w_->mapModel()->targetStatuses()[k].verdict, TargetVerdict::Ok);

@@ -57,7 +57,8 @@ void drawTargets(QPainter& p, const MapView& v, const std::vector<TargetSpec>& t
           p.drawEllipse(at, kPointRadius_px, kPointRadius_px);
         }
       }
-      drawName(p, QPointF(box.right() + kPointRadius_px + 2, box.top() + 4), name, c);
+      // Below right, clear of a route's label (above right of its first point).
+      drawName(p, QPointF(box.right() + kPointRadius_px + 2, box.bottom() + 10), name, c);
     });
   }
   p.restore();

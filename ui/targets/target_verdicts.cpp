@@ -36,7 +36,7 @@ std::vector<TargetStatus> targetStatuses(const TargetsRun* run, size_t n_targets
   std::vector<TargetStatus> out(run->targets().size());
   for (TargetStatus& s : out) {
     s.verdict = TargetVerdict::NotPlanned;
-    s.text = tr("no window");
+    s.text = s.detail = tr("no window");
   }
   for (const Opportunity& o : run->opportunities) {
     TargetStatus& s = out.at(o.target);
@@ -44,7 +44,7 @@ std::vector<TargetStatus> targetStatuses(const TargetsRun* run, size_t n_targets
     const TargetVerdict v = verdictOf(o.quality.verdict);
     if (s.windows == 1 || rank(v) < rank(s.verdict)) {
       s.verdict = v;
-      s.text = QString::fromLatin1(toString(o.quality.verdict));
+      s.text = s.detail = QString::fromLatin1(toString(o.quality.verdict));
     }
   }
   if (!run->plan) return out;
@@ -53,12 +53,14 @@ std::vector<TargetStatus> targetStatuses(const TargetsRun* run, size_t n_targets
   for (size_t j = 0; j < plan.route_targets.size(); ++j) {
     TargetStatus& s = out.at(plan.route_targets[j]);
     s.verdict = TargetVerdict::Ok;
-    s.text = tr("planned at %1 s").arg(plan.mission.routes[n_base + j].start_s, 0, 'f', 0);
+    s.text = tr("planned, %1 s").arg(plan.mission.routes[n_base + j].start_s, 0, 'f', 0);
+    s.detail = tr("planned: route %1 from %2 s").arg(n_base + j).arg(plan.mission.routes[n_base + j].start_s, 0, 'f', 1);
   }
   for (const UnplannedTarget& u : plan.unplanned) {
     TargetStatus& s = out.at(u.target);
     s.verdict = TargetVerdict::NotPlanned;
-    s.text = tr("not planned: %1").arg(QString::fromStdString(u.reason));
+    s.text = tr("not planned");
+    s.detail = tr("not planned: %1").arg(QString::fromStdString(u.reason));
   }
   return out;
 }

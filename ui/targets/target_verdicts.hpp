@@ -16,7 +16,8 @@ enum class TargetVerdict { NotComputed, Ok, Smear, TooCurved, NotPlanned };
 
 struct TargetStatus {
   TargetVerdict verdict = TargetVerdict::NotComputed;
-  QString text;  ///< "ok", "planned at 5997 s", "smear over 0.5 px", "not planned: ..."
+  QString text;    ///< short: "ok", "planned, 5997 s", "smear over 0.5 px", "not planned", "no window"
+  QString detail;  ///< the text with core's reason ("not planned: no window it can be imaged in: ...")
   int windows = 0;
 };
 

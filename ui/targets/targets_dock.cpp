@@ -45,12 +45,12 @@ QTableWidgetItem* number(double v, int decimals) {
   return cell(QString::number(v, 'f', decimals), Qt::AlignRight | Qt::AlignVCenter);
 }
 
-QTableWidgetItem* verdictCell(TargetVerdict v, const QString& text) {
+QTableWidgetItem* verdictCell(TargetVerdict v, const QString& text, const QString& detail) {
   QTableWidgetItem* it = cell(text);
   QColor c = verdictColour(v);
   c.setAlpha(110);
   it->setBackground(c);
-  it->setToolTip(text);
+  it->setToolTip(detail);
   return it;
 }
 
@@ -72,6 +72,7 @@ QDoubleSpinBox* secondsBox(double value, QWidget* parent) {
   b->setDecimals(0);
   b->setSuffix(QStringLiteral(" s"));
   b->setValue(value);
+  b->setMaximumWidth(b->fontMetrics().horizontalAdvance(QStringLiteral("0000000000 s")) + 30);
   return b;
 }
 
@@ -116,6 +117,7 @@ TargetsDockWidget::TargetsDockWidget(QWidget* parent) : QWidget(parent) {
   bar->addWidget(plan_);
   bar->addWidget(progress_, 1);
   bar->addWidget(cancel_);
+  bar->addStretch(0);
 
   targets_ = table({tr("Target"), tr("Kind"), tr("Priority"), tr("Windows"), tr("Status")},
                    QStringLiteral("targetsTable"), this);
@@ -129,8 +131,9 @@ TargetsDockWidget::TargetsDockWidget(QWidget* parent) : QWidget(parent) {
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(targets_);
   split->addWidget(windows_);
-  split->setStretchFactor(0, 2);
-  split->setStretchFactor(1, 3);
+  split->setStretchFactor(0, 9);
+  split->setStretchFactor(1, 11);
+  split->setSizes({450, 550});
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -214,7 +217,7 @@ void TargetsDockWidget::fillTargets() {
     targets_->setItem(k, kPriority, pr);
     const bool known = k < static_cast<int>(status.size()) && status[k].verdict != TargetVerdict::NotComputed;
     targets_->setItem(k, kWindows, known ? number(status[k].windows, 0) : cell(QString()));
-    targets_->setItem(k, kStatus, known ? verdictCell(status[k].verdict, status[k].text) : cell(tr("—")));
+    targets_->setItem(k, kStatus, known ? verdictCell(status[k].verdict, status[k].text, status[k].detail) : cell(tr("—")));
   }
   targets_->resizeColumnsToContents();
   targets_->horizontalHeader()->setStretchLastSection(true);
@@ -234,9 +237,16 @@ void TargetsDockWidget::fillWindows() {
   if (run_) {
     const std::vector<Opportunity>& ops = run_->opportunities;
     const MissionClock clock(*utcToJulianDate(*parseUtcIso8601(run_->mission.epoch_utc)));
+    // "2026-08-28 10:36:57.8" (to 0.1 s; the seconds from the epoch in the tooltip); an end on
+    // the start's day without its date.
     auto utc = [&clock](double t) {
-      QString s = QString::fromStdString(formatUtcIso8601(clock.utc(t)));
-      return s.replace(QLatin1Char('T'), QLatin1Char(' '));
+      const QString iso = QString::fromStdString(formatUtcIso8601(clock.utc(t)));
+      const int dot = iso.indexOf(QLatin1Char('.'));
+      return (dot < 0 ? iso.chopped(1) : iso.left(dot + 2)).replace(QLatin1Char('T'), QLatin1Char(' '));
+    };
+    auto end = [&utc](double t0, double t1) {
+      const QString a = utc(t0), b = utc(t1);
+      return a.left(10) == b.left(10) ? b.mid(11) : b;
     };
     windows_->setRowCount(static_cast<int>(ops.size()));
     for (int i = 0; i < static_cast<int>(ops.size()); ++i) {
@@ -246,7 +256,7 @@ void TargetsDockWidget::fillWindows() {
       name->setData(Qt::UserRole, i);
       windows_->setItem(i, kTarget, name);
       windows_->setItem(i, kStartUtc, cell(utc(w.t0_s)));
-      windows_->setItem(i, kEndUtc, cell(utc(w.t1_s)));
+      windows_->setItem(i, kEndUtc, cell(end(w.t0_s, w.t1_s)));
       windows_->setItem(i, kDuration, number(w.t1_s - w.t0_s, 1));
       windows_->setItem(i, kOffNadir, number(w.min_off_nadir_deg, 2));
       windows_->setItem(i, kSun, number(w.sun_elevation_deg, 1));
@@ -254,7 +264,7 @@ void TargetsDockWidget::fillWindows() {
       windows_->setItem(i, kSmear, o.quality.smear_px ? number(*o.quality.smear_px, 3) : cell(QString()));
       QString verdict = QString::fromLatin1(toString(o.quality.verdict));
       if (!o.quality.note.empty()) verdict += QStringLiteral(": ") + QString::fromStdString(o.quality.note);
-      windows_->setItem(i, kVerdict, verdictCell(verdictOf(o.quality.verdict), verdict));
+      windows_->setItem(i, kVerdict, verdictCell(verdictOf(o.quality.verdict), verdict, verdict));
       windows_->item(i, kStartUtc)->setToolTip(tr("%1 s – %2 s from the epoch; least off-nadir at %3 s")
                                                    .arg(w.t0_s, 0, 'f', 2)
                                                    .arg(w.t1_s, 0, 'f', 2)

@@ -1,7 +1,7 @@
 // The Targets dock's content: a bar (Load GeoJSON…, the span "from"/"to" in seconds from the
 // epoch, Opportunities, Plan, a progress bar and a cancel button), the mission's targets (name,
-// kind, priority, editable, windows, status: the verdict or, after a Plan, "planned at" or
-// "not planned: why"), and every window (target, start and end UTC, duration, least off-nadir
+// kind, priority, editable, windows, status: the verdict or, after a Plan, "planned" or "not
+// planned", core's reason in its tooltip), and every window (target, start and end UTC, duration, least off-nadir
 // angle, the Sun's elevation, the law, the smear, the verdict) of the latest computation;
 // selecting a window asks for the time of its least off-nadir angle. It shows what it is given
 // and emits what the user asks for: TargetsFeature does the rest.

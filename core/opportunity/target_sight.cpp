@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/GeodesicLine.hpp>
+
 #include "core/earth/constants.hpp"
 #include "core/earth/sun.hpp"
 
@@ -19,17 +22,40 @@ double offNadirDeg(const Eigen::Vector3d& r, const Eigen::Vector3d& p) {
   return std::acos(std::clamp(c, -1.0, 1.0)) / kDegToRad;
 }
 
+/// The polygon's vertices with points along each edge's geodesic (closing edge included), at
+/// most `spacing_m` apart.
+std::vector<LatLonDeg> densified(const Ellipsoid& earth, const std::vector<LatLonDeg>& ring, double spacing_m) {
+  const GeographicLib::Geodesic g(earth.a_m(), earth.f());
+  std::vector<LatLonDeg> out;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const LatLonDeg& a = ring[i];
+    const LatLonDeg& b = ring[(i + 1) % ring.size()];
+    out.push_back(a);
+    const GeographicLib::GeodesicLine line = g.InverseLine(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg);
+    const int n = static_cast<int>(std::ceil(line.Distance() / spacing_m));
+    for (int k = 1; k < n; ++k) {
+      LatLonDeg p;
+      line.Position(line.Distance() * k / n, p.lat_deg, p.lon_deg);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 TargetSight::TargetSight(const Ellipsoid& earth, const TargetSpec& target) {
-  const std::vector<LatLonDeg> pts =
+  const std::vector<LatLonDeg> corners =
       target.kind == TargetKind::Point ? std::vector<LatLonDeg>{target.point_deg} : target.polygon_deg;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  const std::vector<LatLonDeg> pts =
+      target.kind == TargetKind::Point ? corners : densified(earth, corners, kEdgeSpacing_m);
   for (const LatLonDeg& p : pts) {
     points_.push_back(earth.toEcef_m({p.lat_deg * kDegToRad, p.lon_deg * kDegToRad, 0.0}));
     normals_.push_back(normalAt(p));
-    sum += points_.back().normalized();
   }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const LatLonDeg& p : corners)
+    sum += earth.toEcef_m({p.lat_deg * kDegToRad, p.lon_deg * kDegToRad, 0.0}).normalized();
   // The centre: the point itself, or the area's vertices' mean direction on the ellipsoid.
   const Geodetic g = earth.toGeodetic(sum.normalized() * earth.a_m());
   centre_ = earth.toEcef_m({g.lat_rad, g.lon_rad, 0.0});

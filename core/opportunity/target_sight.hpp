@@ -1,6 +1,12 @@
 // How the spacecraft sees a target: the target's points in ECEF with their ellipsoid
-// normals (a point target: one; an area: its polygon's vertices, so "the whole area fits" when
-// every vertex does) and its centre. At an instant:
+// normals (a point target: one; an area: its polygon's vertices and points along each edge's
+// geodesic at most kEdgeSpacing_m apart, so "the whole area fits" when every one of them does.
+// On a sphere the vertices would do: along a great-circle arc shorter than 180 deg both the
+// cosine of the central angle from the sub-satellite point and the sine of the Sun's elevation
+// are sinusoids of the arc length, above a positive level on one interval shorter than half a
+// turn, so an edge whose ends pass passes throughout. The edge points cover what that leaves:
+// a Sun limit at or below the horizon, geodetic normals, geodesics) and its centre (from the
+// vertices). At an instant:
 //  - off-nadir angle of a point: the angle at the spacecraft between the geocentric nadir -r and
 //    the sight P - r (guidance.csv's off_nadir_deg; route_visibility.hpp's lookAt);
 //  - above the horizon: (r - P) . n > 0, n the ellipsoid normal at P;
@@ -23,6 +29,9 @@ namespace vizir {
 
 class TargetSight {
  public:
+  /// The largest distance between consecutive points along an area's edge.
+  static constexpr double kEdgeSpacing_m = 10e3;
+
   TargetSight(const Ellipsoid& earth, const TargetSpec& target);
 
   /// The largest off-nadir angle of the target's points from the spacecraft at `sc` (deg); 180

@@ -179,6 +179,18 @@ class TargetsDockTest : public QObject {
     // Selecting a window moves the time to its least off-nadir angle.
     t->setCurrentCell(3, 0);
     QCOMPARE(w_->timeSource()->time_s(), core[3].window.t_min_off_nadir_s);
+    // So does a click on a target's window in its timeline (the Windows column of the list).
+    QTableWidget* list = dock()->targetsTable();
+    list->resize(900, 400);
+    list->setColumnWidth(TargetsDockWidget::kWindows, 400);
+    const Opportunity& last = core.back();
+    const QRect cellRect = list->visualRect(list->model()->index(last.target, TargetsDockWidget::kWindows));
+    QVERIFY(cellRect.width() > 100);
+    const double f = (0.5 * (last.window.t0_s + last.window.t1_s) - kT0_s) / (kT1_s - kT0_s);
+    const QPoint click(cellRect.left() + 3 + int(f * (cellRect.width() - 6)), cellRect.center().y());
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, click);
+    QCOMPARE(w_->timeSource()->time_s(), last.window.t_min_off_nadir_s);
+    QCOMPARE(t->currentRow(), int(core.size()) - 1);
     // The targets' statuses reach the map: a target with an ok window is ok.
     const std::vector<TargetStatus>& st = w_->mapModel()->targetStatuses();
     QCOMPARE(st.size(), m.targets.size());

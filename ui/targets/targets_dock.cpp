@@ -3,6 +3,7 @@
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QMouseEvent>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -19,6 +20,8 @@
 #include "core/time/time_scales.hpp"
 #include "core/time/utc_time.hpp"
 #include "ui/targets/target_verdicts.hpp"
+#include "ui/targets/window_bands_delegate.hpp"
+#include "ui/util/display_format.hpp"
 
 namespace vizir::ui {
 namespace {
@@ -122,6 +125,9 @@ TargetsDockWidget::TargetsDockWidget(QWidget* parent) : QWidget(parent) {
   targets_ = table({tr("Target"), tr("Kind"), tr("Priority"), tr("Windows"), tr("Status")},
                    QStringLiteral("targetsTable"), this);
   targets_->setItemDelegateForColumn(kPriority, new PriorityDelegate(targets_));
+  bands_ = new WindowBandsDelegate(targets_);
+  targets_->setItemDelegateForColumn(kWindows, bands_);
+  targets_->viewport()->installEventFilter(this);
   targets_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                             QAbstractItemView::SelectedClicked);
   windows_ = table({tr("Target"), tr("Start (UTC)"), tr("End (UTC)"), tr("Duration, s"), tr("Min off-nadir, °"),
@@ -192,6 +198,23 @@ void TargetsDockWidget::setProgress(double fraction, const QString& stage) {
   progress_->setFormat(tr("%1 %p%").arg(stage));
 }
 
+void TargetsDockWidget::setTime(double t_s) {
+  bands_->setTime(t_s);
+  targets_->viewport()->update();
+}
+
+bool TargetsDockWidget::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == targets_->viewport() && event->type() == QEvent::MouseButtonPress && run_) {
+    const QPoint at = static_cast<QMouseEvent*>(event)->position().toPoint();
+    const QModelIndex index = targets_->indexAt(at);
+    if (index.isValid() && index.column() == kWindows)
+      if (const WindowBand* b = bands_->bandAt(index.row(), targets_->visualRect(index), at.x()))
+        for (int r = 0; r < windows_->rowCount(); ++r)
+          if (windows_->item(r, kTarget)->data(Qt::UserRole).toInt() == b->window) windows_->setCurrentCell(r, 0);
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
 void TargetsDockWidget::updateButtons() {
   const bool any = !mission_.targets.empty();
   opportunities_->setEnabled(any && !busy_);
@@ -204,11 +227,40 @@ void TargetsDockWidget::fillTargets() {
   const int current = targets_->currentRow();
   const std::vector<TargetStatus> status = targetStatuses(run_.get(), mission_.targets.size());
   targets_->setRowCount(static_cast<int>(mission_.targets.size()));
+  // Each target's windows for its timeline, the plan's routes under theirs.
+  std::vector<std::vector<WindowBand>> bands(mission_.targets.size());
+  if (run_ && run_->targets().size() == mission_.targets.size()) {
+    for (int i = 0; i < static_cast<int>(run_->opportunities.size()); ++i) {
+      const Opportunity& o = run_->opportunities[i];
+      bands[o.target].push_back({o.window.t0_s, o.window.t1_s, verdictColour(verdictOf(o.quality.verdict)), i});
+    }
+    if (run_->plan) {
+      const TargetPlan& plan = *run_->plan;
+      const size_t n_base = plan.mission.routes.size() - plan.route_targets.size();
+      for (size_t j = 0; j < plan.route_targets.size(); ++j)
+        for (WindowBand& b : bands[plan.route_targets[j]]) {
+          const double start = plan.mission.routes[n_base + j].start_s;
+          const Opportunity& o = run_->opportunities[b.window];
+          if (start < b.t0_s || start > b.t1_s) continue;
+          b.route_t0_s = o.quality.t0_s;
+          b.route_t1_s = o.quality.t1_s;
+        }
+    }
+    bands_->setBands(std::move(bands), run_->t0_s, run_->t1_s);
+    targets_->horizontalHeaderItem(kWindows)->setText(
+        tr("Windows, %1 – %2 s").arg(run_->t0_s, 0, 'f', 0).arg(run_->t1_s, 0, 'f', 0));
+  } else {
+    bands_->setBands(std::move(bands), 0.0, 1.0);
+    targets_->horizontalHeaderItem(kWindows)->setText(tr("Windows"));
+  }
   for (int k = 0; k < static_cast<int>(mission_.targets.size()); ++k) {
     const TargetSpec& t = mission_.targets[k];
     targets_->setItem(k, kName, cell(QString::fromStdString(t.name)));
-    targets_->setItem(k, kKind, cell(t.kind == TargetKind::Point ? tr("point")
-                                                                 : tr("area, %1 corners").arg(t.polygon_deg.size())));
+    QTableWidgetItem* kind = cell(t.kind == TargetKind::Point ? tr("point") : tr("area"));
+    kind->setToolTip(t.kind == TargetKind::Point
+                         ? formatLatLon(t.point_deg)
+                         : tr("a polygon of %1 corners, imaged in strips").arg(t.polygon_deg.size()));
+    targets_->setItem(k, kKind, kind);
     auto* pr = new QTableWidgetItem;
     pr->setData(Qt::EditRole, t.priority);
     pr->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled | Qt::ItemIsEditable);
@@ -216,7 +268,9 @@ void TargetsDockWidget::fillTargets() {
     pr->setToolTip(tr("Larger first when planning; double-click to change (one undo step)"));
     targets_->setItem(k, kPriority, pr);
     const bool known = k < static_cast<int>(status.size()) && status[k].verdict != TargetVerdict::NotComputed;
-    targets_->setItem(k, kWindows, known ? number(status[k].windows, 0) : cell(QString()));
+    QTableWidgetItem* windows = cell(QString());
+    if (known) windows->setToolTip(tr("%n window(s); click one to select it", nullptr, status[k].windows));
+    targets_->setItem(k, kWindows, windows);
     targets_->setItem(k, kStatus, known ? verdictCell(status[k].verdict, status[k].text, status[k].detail) : cell(tr("—")));
   }
   targets_->resizeColumnsToContents();

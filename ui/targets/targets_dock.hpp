@@ -1,7 +1,8 @@
 // The Targets dock's content: a bar (Load GeoJSON…, the span "from"/"to" in seconds from the
 // epoch, Opportunities, Plan, a progress bar and a cancel button), the mission's targets (name,
-// kind, priority, editable, windows, status: the verdict or, after a Plan, "planned" or "not
-// planned", core's reason in its tooltip), and every window (target, start and end UTC, duration, least off-nadir
+// kind, priority, editable, its windows on a timeline of the span (window_bands_delegate.hpp: a
+// click selects the window), status: the verdict or, after a Plan, "planned" or "not planned",
+// core's reason in its tooltip), and every window (target, start and end UTC, duration, least off-nadir
 // angle, the Sun's elevation, the law, the smear, the verdict) of the latest computation;
 // selecting a window asks for the time of its least off-nadir angle. It shows what it is given
 // and emits what the user asks for: TargetsFeature does the rest.
@@ -19,6 +20,8 @@ class QTableWidget;
 class QToolButton;
 
 namespace vizir::ui {
+
+class WindowBandsDelegate;
 
 class TargetsDockWidget : public QWidget {
   Q_OBJECT
@@ -49,6 +52,8 @@ class TargetsDockWidget : public QWidget {
   void setRun(const vizir::ui::TargetsRunPtr& run, bool stale);
   void setBusy(bool busy);
   void setProgress(double fraction, const QString& stage);
+  /// The window's time: the red line across the targets' windows.
+  void setTime(double t_s);
 
  signals:
   void loadRequested();
@@ -62,6 +67,7 @@ class TargetsDockWidget : public QWidget {
   void fillTargets();
   void fillWindows();
   void updateButtons();
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
   Mission mission_;
   TargetsRunPtr run_;
@@ -78,6 +84,7 @@ class TargetsDockWidget : public QWidget {
   QLabel* state_;
   QTableWidget* targets_;
   QTableWidget* windows_;
+  WindowBandsDelegate* bands_;
 };
 
 }  // namespace vizir::ui

@@ -80,6 +80,7 @@ TargetsFeature::TargetsFeature(MainWindow* window, QMenu* fileMenu, QAction* bef
       time->setSpan(std::min(time->start_s(), t_s), std::max(time->end_s(), t_s));
     time->setTime(t_s);
   });
+  connect(window->timeSource(), &TimeSource::timeChanged, widget_, &TargetsDockWidget::setTime);
   connect(doc, &MissionDocument::missionChanged, this, &TargetsFeature::missionChanged);
   connect(session_, &TargetsSession::busyChanged, widget_, &TargetsDockWidget::setBusy);
   connect(session_, &TargetsSession::progressed, widget_, &TargetsDockWidget::setProgress);

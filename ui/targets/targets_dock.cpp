@@ -109,18 +109,23 @@ TargetsDockWidget::TargetsDockWidget(QWidget* parent) : QWidget(parent) {
   state_ = new QLabel(this);
   state_->setObjectName(QStringLiteral("targetsState"));
 
+  // Two short rows (the dock is a tab of the results under the map: at 800 px the window leaves
+  // it about 440 px): the actions with the progress, then the span and what was computed.
   auto* bar = new QHBoxLayout;
   bar->addWidget(load_);
-  bar->addSpacing(8);
-  bar->addWidget(new QLabel(tr("from"), this));
-  bar->addWidget(from_);
-  bar->addWidget(new QLabel(tr("to"), this));
-  bar->addWidget(to_);
   bar->addWidget(opportunities_);
   bar->addWidget(plan_);
   bar->addWidget(progress_, 1);
   bar->addWidget(cancel_);
   bar->addStretch(0);
+  auto* span = new QHBoxLayout;
+  span->addWidget(new QLabel(tr("from"), this));
+  span->addWidget(from_);
+  span->addWidget(new QLabel(tr("to"), this));
+  span->addWidget(to_);
+  span->addWidget(state_, 1);
+  state_->setMinimumWidth(0);
+  state_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
   targets_ = table({tr("Target"), tr("Kind"), tr("Priority"), tr("Windows"), tr("Status")},
                    QStringLiteral("targetsTable"), this);
@@ -144,7 +149,7 @@ TargetsDockWidget::TargetsDockWidget(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(bar);
-  layout->addWidget(state_);
+  layout->addLayout(span);
   layout->addWidget(split, 1);
 
   connect(load_, &QPushButton::clicked, this, &TargetsDockWidget::loadRequested);
@@ -335,6 +340,7 @@ void TargetsDockWidget::fillWindows() {
       text += tr("; planned %1 of %2").arg(run_->plan->route_targets.size()).arg(run_->targets().size());
     if (stale_) text += tr(" — the mission has changed since: compute again");
     state_->setText(text);
+    state_->setToolTip(text);
   }
   filling_ = false;
 }

@@ -60,8 +60,14 @@ TargetsFeature::TargetsFeature(MainWindow* window, QMenu* fileMenu, QAction* bef
   dock_->setObjectName(QStringLiteral("targetsDock"));
   dock_->setWidget(widget_);
   window->addDockWidget(Qt::BottomDockWidgetArea, dock_);
-  if (auto* plots = window->findChild<QDockWidget*>(QStringLiteral("plotsDock")))
-    window->tabifyDockWidget(plots, dock_);  // a tab of the results under the map
+  if (auto* plots = window->findChild<QDockWidget*>(QStringLiteral("plotsDock"))) {
+    // The last tab of the results under the map; the plots stay in front until targets come.
+    QDockWidget* last = plots;
+    for (const char* name : {"imvMapsDock", "view3dDock"})
+      if (auto* d = window->findChild<QDockWidget*>(QString::fromLatin1(name))) last = d;
+    window->tabifyDockWidget(last, dock_);
+    plots->raise();
+  }
   viewMenu->addAction(showDockAction(dock_));
 
   MissionDocument* doc = window->document();

@@ -41,7 +41,7 @@ foreach(layer IN LISTS VIZIR_CORE_LAYERS)
   set(target vizir_core_${layer})
   add_library(${target} STATIC ${sources})
   target_include_directories(${target} PRIVATE ${root} ${below_roots}
-                             INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vizir>)
+                             INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vizir> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${below_target} ${VIZIR_CORE_LAYER_DEPS_${layer}})
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF
                         EXPORT_NAME core_${layer} OUTPUT_NAME vizir_core_${layer})
@@ -53,7 +53,7 @@ endforeach()
 # The umbrella the app, the UI and the tests link (and consumers, as Vizir::core).
 add_library(vizir_core INTERFACE)
 target_include_directories(vizir_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vizir>)
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vizir> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vizir_core INTERFACE ${below_target})
 set_target_properties(vizir_core PROPERTIES EXPORT_NAME core)
 add_library(Vizir::core ALIAS vizir_core)

@@ -25,7 +25,7 @@ int runPlan(const std::vector<std::string>& argv) {
   const std::string source = args.value("targets").value_or(in.scenario_file);
   for (const UnplannedTarget& u : plan.unplanned)
     std::cerr << source << ": target '" << in.targets[u.target].name << "' not planned: " << u.reason << "\n";
-  files.write(out_path, missionToJson(plan.mission));
+  files.write(out_path, missionTextAt(plan.mission, out_path));  // its ephemeris file still found
   if (unplanned_path) {
     std::ostream& out = files.stream(*unplanned_path);
     writeCsvHeader(out, {"target", "priority", "reason"});

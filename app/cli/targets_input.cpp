@@ -1,5 +1,7 @@
 #include "app/cli/targets_input.hpp"
 
+#include <algorithm>
+
 #include "core/mission/mission_json.hpp"
 #include "core/mission/mission_limits.hpp"
 #include "core/mission/targets_geojson.hpp"
@@ -16,7 +18,7 @@ TargetsInput readTargetsInput(const Args& args, RunFiles& files, const std::stri
   const auto targets_file = args.value("targets");
   if (targets_file) files.input(*targets_file);
   in.t0_s = args.number("from", 0.0, 0.0, kMaxRouteStart_s);
-  in.t1_s = args.number("to", in.t0_s + 86400.0, 0.0, kMaxRouteStart_s);
+  in.t1_s = args.number("to", std::min(in.t0_s + 86400.0, kMaxRouteStart_s), 0.0, kMaxRouteStart_s);
   if (!(in.t1_s > in.t0_s))
     throw InputError("option --to: " + std::to_string(in.t1_s) + " s is not after --from " +
                      std::to_string(in.t0_s) + " s");

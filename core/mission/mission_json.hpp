@@ -47,8 +47,11 @@ Mission loadMissionWithRoutes(const std::string& path);
 /// gives back an identical Mission, and serialising that gives identical text.
 std::string missionToJson(const Mission& m);
 
-/// Writes missionToJson(m) to `path` atomically (temp file + rename); a relative ephemeris file
-/// is written relative to `path`'s folder (the same file as before).
+/// The text of `m` as a file at `path`: missionToJson with a relative ephemeris file written
+/// relative to `path`'s folder (the same file as before).
+std::string missionTextAt(const Mission& m, const std::string& path);
+
+/// Writes missionTextAt(m, path) to `path` atomically (temp file + rename).
 void saveMission(const Mission& m, const std::string& path);
 
 /// Validates a Mission built in memory (the GUI's edits) with the same rules and messages as

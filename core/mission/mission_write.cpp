@@ -212,11 +212,13 @@ std::string missionToJson(const Mission& m) {
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-void saveMission(const Mission& m, const std::string& path) {
-  if (m.orbit.kind != OrbitKind::Ephemeris) return writeFileAtomic(path, missionToJson(m));
+std::string missionTextAt(const Mission& m, const std::string& path) {
+  if (m.orbit.kind != OrbitKind::Ephemeris) return missionToJson(m);
   Mission there = m;  // a relative ephemeris file keeps naming the same file from the new folder
   there.orbit = mission_detail::rebasedOrbit(m.orbit, mission_detail::folderOf(path));
-  writeFileAtomic(path, missionToJson(there));
+  return missionToJson(there);
 }
+
+void saveMission(const Mission& m, const std::string& path) { writeFileAtomic(path, missionTextAt(m, path)); }
 
 }  // namespace vizir

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "core/earth/ellipsoid.hpp"
-#include "core/mission/mission_json.hpp"
+#include "vizir/core/mission/mission_json.hpp"  // the package's own spelling
 #include "core/orbit/initial_state.hpp"
 #include "core/time/time_scales.hpp"
 #include "core/time/utc_time.hpp"

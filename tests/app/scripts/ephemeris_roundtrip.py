@@ -8,7 +8,9 @@
    to the scenario's folder), checked;
 3. route 1 guided on both orbits: its positions agree within 1 m (the goal) at every row;
 4. every route on the OEM: refused (exit 2), the first route needs times before the OEM's first
-   state, and the message says so with the span.
+   state, and the message says so with the span;
+5. a plan from targets on that orbit, written to another folder: its "file" still names the OEM
+   (relative to the planned scenario's folder), and it passes check.
 Standard library only.
 """
 import csv
@@ -66,6 +68,23 @@ def main():
     if os.path.exists(os.path.join(work, "never.csv")):
         sys.exit("never.csv written although the command failed")
     print("every route on it: refused as expected:", p.stderr.strip().splitlines()[0])
+
+    # Only route 1 kept (inside the OEM's span), then a plan of the targets written elsewhere.
+    mission["routes"] = [mission["routes"][1]]
+    with open(flown, "w") as f:
+        json.dump(mission, f, indent=2)
+    targets = os.path.join(os.path.dirname(os.path.abspath(scenario)), "..", "targets", "demo_targets.geojson")
+    planned = os.path.join(work, "elsewhere", "planned.json")
+    os.makedirs(os.path.dirname(planned), exist_ok=True)
+    start = mission["routes"][0]["start_s"]
+    run([cli, "plan", flown, "--targets", targets, "--from", str(start), "--to", str(start + 60), "--out", planned])
+    with open(planned) as f:
+        named = json.load(f)["orbit"]["file"]
+    found = os.path.normpath(os.path.join(os.path.dirname(planned), named))
+    if found != os.path.normpath(oem):
+        sys.exit("planned.json names the ephemeris %r, that is %s, not %s" % (named, found, oem))
+    run([cli, "check", planned])
+    print("plan written to another folder: its ephemeris", named, "is still", oem)
 
 
 if __name__ == "__main__":

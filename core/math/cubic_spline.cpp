@@ -6,25 +6,6 @@
 
 namespace vizir {
 
-std::vector<Eigen::Vector3d> solveTridiagonal(const std::vector<double>& sub,
-                                              const std::vector<double>& diag,
-                                              const std::vector<double>& sup,
-                                              std::vector<Eigen::Vector3d> rhs) {
-  const size_t n = diag.size();
-  if (n == 0) return rhs;
-  std::vector<double> c(n, 0.0);  // modified super-diagonal
-  double beta = diag[0];
-  c[0] = n > 1 ? sup[0] / beta : 0.0;
-  rhs[0] /= beta;
-  for (size_t i = 1; i < n; ++i) {
-    beta = diag[i] - sub[i] * c[i - 1];
-    if (i + 1 < n) c[i] = sup[i] / beta;
-    rhs[i] = (rhs[i] - sub[i] * rhs[i - 1]) / beta;
-  }
-  for (size_t i = n - 1; i-- > 0;) rhs[i] -= c[i] * rhs[i + 1];
-  return rhs;
-}
-
 Eigen::Vector3d endSlope(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& p,
                          bool front) {
   const size_t n = t.size(), m = std::min<size_t>(5, n);
@@ -57,20 +38,29 @@ CubicSpline3::CubicSpline3(std::vector<double> t_s, std::vector<Eigen::Vector3d>
   dp_.back() = dn;
   const size_t m = n1 - 2;  // interior unknowns p'_1 .. p'_{n-1}
   if (m == 0) return;
-  std::vector<double> sub(m), diag(m), sup(m);
-  std::vector<Eigen::Vector3d> rhs(m);
+  // Row i (knot k = i + 1): sub = h_k, diag = 2 (h_{k-1} + h_k), sup = h_{k-1}; the right-hand
+  // side R_i goes into dp_[k], then the Thomas algorithm (c: the modified super-diagonal).
+  auto hl = [&](size_t i) { return t_[i + 1] - t_[i]; };
+  auto hr = [&](size_t i) { return t_[i + 2] - t_[i + 1]; };
+  auto diag = [&](size_t i) { return 2.0 * (hl(i) + hr(i)); };
   for (size_t i = 0; i < m; ++i) {
     const size_t k = i + 1;
-    const double hl = t_[k] - t_[k - 1], hr = t_[k + 1] - t_[k];
-    sub[i] = hr;
-    diag[i] = 2.0 * (hl + hr);
-    sup[i] = hl;
-    rhs[i] = 3.0 * (hr * (p_[k] - p_[k - 1]) / hl + hl * (p_[k + 1] - p_[k]) / hr);
+    const double l = hl(i), r = hr(i);
+    dp_[k] = 3.0 * (r * (p_[k] - p_[k - 1]) / l + l * (p_[k + 1] - p_[k]) / r);
   }
-  rhs.front() -= sub.front() * d0;  // known end derivatives move to the right-hand side
-  rhs.back() -= sup.back() * dn;
-  const std::vector<Eigen::Vector3d> x = solveTridiagonal(sub, diag, sup, std::move(rhs));
-  for (size_t i = 0; i < m; ++i) dp_[i + 1] = x[i];
+  dp_[1] -= hr(0) * d0;  // known end derivatives move to the right-hand side
+  dp_[m] -= hl(m - 1) * dn;
+  Eigen::Vector3d* x = dp_.data() + 1;  // x[i] = p'_{i+1}
+  std::vector<double> c(m, 0.0);
+  double beta = diag(0);
+  c[0] = m > 1 ? hl(0) / beta : 0.0;
+  x[0] /= beta;
+  for (size_t i = 1; i < m; ++i) {
+    beta = diag(i) - hr(i) * c[i - 1];
+    if (i + 1 < m) c[i] = hl(i) / beta;
+    x[i] = (x[i] - hr(i) * x[i - 1]) / beta;
+  }
+  for (size_t i = m - 1; i-- > 0;) x[i] -= c[i] * x[i + 1];
 }
 
 Hermite3d CubicSpline3::at(double t_s) const {

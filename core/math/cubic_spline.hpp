@@ -7,8 +7,9 @@
 //   h_k p'_{k-1} + 2 (h_{k-1} + h_k) p'_k + h_{k-1} p'_{k+1}
 //       = 3 [h_k (p_k - p_{k-1}) / h_{k-1} + h_{k-1} (p_{k+1} - p_k) / h_k],
 // h_k = t_{k+1} - t_k, with p'_0, p'_n given. The matrix is strictly diagonally dominant, so the
-// Thomas algorithm (Gauss elimination without pivoting) is stable. Build O(n), evaluation
-// O(log n). Error O(h^4 |p''''|).
+// Thomas algorithm (Gauss elimination without pivoting) is stable; it runs in the knot
+// derivatives' own storage, the rows made from the knot times as it goes (a day of knots needs
+// one more array, not five). Build O(n), evaluation O(log n). Error O(h^4 |p''''|).
 #pragma once
 
 #include <vector>
@@ -18,13 +19,6 @@
 #include "core/math/hermite.hpp"
 
 namespace vizir {
-
-/// Solves a tridiagonal system: sub[i] x[i-1] + diag[i] x[i] + sup[i] x[i+1] = rhs[i]
-/// (sub[0], sup[n-1] unused) by the Thomas algorithm. Needs diagonal dominance.
-std::vector<Eigen::Vector3d> solveTridiagonal(const std::vector<double>& sub,
-                                              const std::vector<double>& diag,
-                                              const std::vector<double>& sup,
-                                              std::vector<Eigen::Vector3d> rhs);
 
 /// Derivative at t[0] (front) or t[n-1] of the polynomial through the first (or last) 5 points
 /// (fewer if there are fewer): an O(h^4) end slope for clamping when the data carry no derivative.

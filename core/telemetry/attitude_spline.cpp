@@ -1,6 +1,7 @@
 #include "core/telemetry/attitude_spline.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "core/math/mrp_body.hpp"
 #include "core/util/errors.hpp"
@@ -19,8 +20,14 @@ AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
                                const std::vector<AttitudeKinematicState>& samples, bool rates_known) {
   const size_t n = t_s.size();
   if (n < 2 || samples.size() != n) throw InputError("attitude spline: need at least two samples");
-  std::vector<double> kt{t_s[0]};
-  std::vector<Eigen::Vector3d> ks{mrp_body::mrpFromQuat(samples[0].q_body_from_eci)};
+  // The current piece's knots, room for every sample left (no growth copies on long runs),
+  // moved into the piece when it ends.
+  std::vector<double> kt;
+  std::vector<Eigen::Vector3d> ks;
+  kt.reserve(n);
+  ks.reserve(n);
+  kt.push_back(t_s[0]);
+  ks.push_back(mrp_body::mrpFromQuat(samples[0].q_body_from_eci));
   // Slope at the piece's start: from w, or from the first knots of the piece (set when its
   // second knot is known, see below).
   Eigen::Vector3d d0 = mrp_body::mrpRate(ks[0], samples[0].w_body_eci_rad_s);
@@ -35,12 +42,16 @@ AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
     if (s.norm() > 1.0 || last) {
       const Eigen::Vector3d dn = rates_known ? mrp_body::mrpRate(s, samples[k].w_body_eci_rad_s) : endSlope(kt, ks, false);
       if (d0_from_data) d0 = endSlope(kt, ks, true);
-      pieces_.emplace_back(kt, ks, d0, dn);
+      pieces_.emplace_back(std::move(kt), std::move(ks), d0, dn);
       if (last) break;
       const Eigen::Vector3d w = mrp_body::angularVelocityFromMrpRate(s, dn);  // the same rate on both sides
       const Eigen::Vector3d sh = mrp_body::mrpShadow(s);
-      kt.assign(1, t_s[k]);
-      ks.assign(1, sh);
+      kt = std::vector<double>();
+      ks = std::vector<Eigen::Vector3d>();
+      kt.reserve(n - k);
+      ks.reserve(n - k);
+      kt.push_back(t_s[k]);
+      ks.push_back(sh);
       d0 = mrp_body::mrpRate(sh, w);
       d0_from_data = false;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/math/hermite.hpp"
 #include "core/util/errors.hpp"
@@ -33,13 +34,11 @@ int stepsOf(double h, double max_step_s) { return std::max(1, static_cast<int>(s
 
 }  // namespace
 
-OrbitBlend::OrbitBlend(const std::vector<double>& t_s, const std::vector<StateEci>& states,
-                       const GravityJ2& gravity, double max_step_s)
-    : gravity_(gravity), max_step_s_(max_step_s), t_(t_s) {
-  if (t_.size() < 2 || states.size() != t_.size())
+OrbitBlend::OrbitBlend(std::vector<double> t_s, std::vector<StateRvEci> states, const GravityJ2& gravity,
+                       double max_step_s)
+    : gravity_(gravity), max_step_s_(max_step_s), t_(std::move(t_s)), x_(std::move(states)) {
+  if (t_.size() < 2 || x_.size() != t_.size())
     throw InputError("orbit replay: need at least two position samples");
-  x_.reserve(t_.size());
-  for (const StateEci& s : states) x_.push_back(Node{s.r_m, s.v_m_s});
   bool multi = false;
   for (size_t k = 0; k + 1 < t_.size(); ++k) {
     const double h = t_[k + 1] - t_[k];

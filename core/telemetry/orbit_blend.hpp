@@ -24,18 +24,17 @@ namespace vizir {
 class OrbitBlend {
  public:
   OrbitBlend() = default;
-  /// Samples (t, r, v) with strictly increasing times, at least two.
-  OrbitBlend(const std::vector<double>& t_s, const std::vector<StateEci>& states,
-             const GravityJ2& gravity, double max_step_s = 10.0);
+  /// Samples (t, r, v) with strictly increasing times, at least two; kept as given (moved in
+  /// by a caller that no longer needs them: no copy of a long series).
+  OrbitBlend(std::vector<double> t_s, std::vector<StateRvEci> states, const GravityJ2& gravity,
+             double max_step_s = 10.0);
   StateEci at(double t_s) const;  ///< clamped to the samples' span
   double t0_s() const { return t_.front(); }
   double t1_s() const { return t_.back(); }
   bool empty() const { return t_.empty(); }
 
  private:
-  struct Node {
-    Eigen::Vector3d r_m, v_m_s;
-  };
+  using Node = StateRvEci;
   StateEci sample(size_t k) const;  ///< with its acceleration
   /// Interval k's forward (from sample k) or backward (from sample k+1) arc at node j of
   /// `steps` (0: at sample k), with its acceleration.

@@ -8,6 +8,8 @@
 #include <functional>
 #include <limits>
 #include <thread>
+#include <type_traits>
+#include <utility>
 
 #include "core/earth/constants.hpp"
 #include "core/earth/moon.hpp"
@@ -94,11 +96,12 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
   if (o.pole_eci) gravity.pole = *o.pole_eci;
   else if (tm.epoch_utc) gravity.pole = earthPoleEci(MissionClock(*tm.epoch_utc).tt(0.0));
 
-  // Each block's runs, events and span. Every run is smoothed first, then the series is
-  // released and the runs' interpolants are made (each run's smoothed samples released once
-  // used): the memory of a long file is the series or the interpolants, not both.
-  auto slice = [](const std::vector<double>& t, size_t b, size_t e) {
-    return std::vector<double>(t.begin() + static_cast<std::ptrdiff_t>(b), t.begin() + static_cast<std::ptrdiff_t>(e));
+  // Each block's runs, events and span. Every run is smoothed first (positions in place), then
+  // the runs' interpolants are made: a block that is one run moves its series into them (no
+  // copy), others take slices and release the series after. The memory of a long file is the
+  // series or the interpolants, not both.
+  auto slice = [](const auto& v, size_t b, size_t e) {
+    return std::decay_t<decltype(v)>(v.begin() + static_cast<std::ptrdiff_t>(b), v.begin() + static_cast<std::ptrdiff_t>(e));
   };
   auto positions = [&](std::vector<ReplayEvent>& events) {
     ReplayBlockSummary& s = rp.pos_summary_;
@@ -107,43 +110,44 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
     s.max_gap_s = o.max_gap_s.value_or(3.0 * s.period_s);
     const size_t before = events.size();
     const std::function<void(size_t)> progress = [&](size_t done) { report("positions", done); };
-    std::vector<std::vector<double>> t;
-    std::vector<SmoothedPositions> sm;
-    for (auto [b, e] : runs(pos.t_s, s.max_gap_s, "position", events)) {
-      t.push_back(slice(pos.t_s, b, e));
-      if (o.smooth) sm.push_back(smoothPositions(pos, b, e, o.smoothing, events, progress));
-      else sm.emplace_back().x.assign(pos.x.begin() + static_cast<std::ptrdiff_t>(b), pos.x.begin() + static_cast<std::ptrdiff_t>(e));
-      s.smoothed |= sm.back().smoothed;
+    const std::vector<std::pair<size_t, size_t>> rs = runs(pos.t_s, s.max_gap_s, "position", events);
+    std::vector<char> smoothed;
+    for (auto [b, e] : rs) {
+      smoothed.push_back(o.smooth && smoothPositions(pos, b, e, o.smoothing, events, progress));
+      s.smoothed |= smoothed.back() != 0;
       report("positions", e);
     }
     for (size_t i = before; i < events.size(); ++i)
       s.outliers += events[i].message.find("outlier") != std::string::npos ? 1 : 0;
     const std::pair<double, double> span(pos.t_s.front(), pos.t_s.back());
-    const bool velocity = pos.velocity;
-    pos = PositionSeries();  // no longer needed
-    for (size_t k = 0; k < t.size(); ++k) {
+    std::vector<int>().swap(pos.line);  // no longer needed
+    for (size_t k = 0; k < rs.size(); ++k) {
+      const auto [b, e] = rs[k];
+      const bool whole = b == 0 && e == pos.t_s.size();
+      std::vector<double> t = whole ? std::move(pos.t_s) : slice(pos.t_s, b, e);
+      std::vector<StateRvEci> x = whole ? std::move(pos.x) : slice(pos.x, b, e);
       PositionRun run;
-      run.t0 = t[k].front();
-      run.t1 = t[k].back();
+      run.t0 = t.front();
+      run.t1 = t.back();
       // The Sun and Moon are given where a position is: a table over a run sampled at least as
       // densely as its nodes (never more nodes than samples, whatever the span).
-      if (o.sky_table && rp.clock_ && run.t1 - run.t0 <= SkyTable::kMinNodeStep_s * double(t[k].size() - 1))
+      if (o.sky_table && rp.clock_ && run.t1 - run.t0 <= SkyTable::kMinNodeStep_s * double(t.size() - 1))
         run.sky = SkyTable(*rp.clock_, run.t0, run.t1);
-      const std::vector<StateEci>& x = sm[k].x;
-      if (velocity) {
-        run.blend = OrbitBlend(t[k], x, gravity);
+      if (pos.velocity) {
+        run.blend = OrbitBlend(std::move(t), std::move(x), gravity);
       } else {
         std::vector<Eigen::Vector3d> r;
-        for (const StateEci& xi : x) r.push_back(xi.r_m);
+        r.reserve(x.size());
+        for (const StateRvEci& xi : x) r.push_back(xi.r_m);
         // Clamped ends: the smoothing's derivative, else one-sided differences.
-        const Eigen::Vector3d d0 = sm[k].smoothed ? x.front().v_m_s : endSlope(t[k], r, true);
-        const Eigen::Vector3d dn = sm[k].smoothed ? x.back().v_m_s : endSlope(t[k], r, false);
-        run.spline = CubicSpline3(t[k], r, d0, dn);
+        const Eigen::Vector3d d0 = smoothed[k] ? x.front().v_m_s : endSlope(t, r, true);
+        const Eigen::Vector3d dn = smoothed[k] ? x.back().v_m_s : endSlope(t, r, false);
+        std::vector<StateRvEci>().swap(x);
+        run.spline = CubicSpline3(std::move(t), std::move(r), d0, dn);
       }
       rp.pos_runs_.push_back(std::move(run));
-      sm[k] = SmoothedPositions();
-      std::vector<double>().swap(t[k]);
     }
+    pos = PositionSeries();  // no longer needed
     s.runs = rp.pos_runs_.size();
     return span;
   };
@@ -154,10 +158,9 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
     s.period_s = medianStep(att.t_s);
     s.max_gap_s = o.max_gap_s.value_or(3.0 * s.period_s);
     const size_t before = events.size();
-    std::vector<std::vector<double>> t;
+    const std::vector<std::pair<size_t, size_t>> rs = runs(att.t_s, s.max_gap_s, "attitude", events);
     std::vector<SmoothedAttitudes> sm;
-    for (auto [b, e] : runs(att.t_s, s.max_gap_s, "attitude", events)) {
-      t.push_back(slice(att.t_s, b, e));
+    for (auto [b, e] : rs) {
       sm.push_back(o.smooth ? smoothAttitudes(att, b, e, o.smoothing, events, progress) : rawAttitudes(att, b, e));
       s.smoothed |= sm.back().smoothed;
       progress(e);
@@ -165,15 +168,19 @@ TelemetryReplay TelemetryReplay::build(const Telemetry& tm, std::vector<Telemetr
     for (size_t i = before; i < events.size(); ++i)
       s.outliers += events[i].message.find("outlier") != std::string::npos ? 1 : 0;
     const std::pair<double, double> span(att.t_s.front(), att.t_s.back());
-    att = AttitudeSeries();  // no longer needed
-    for (size_t k = 0; k < t.size(); ++k) {
+    std::vector<double> t_s = std::move(att.t_s);
+    att = AttitudeSeries();  // no longer needed but for the times
+    for (size_t k = 0; k < rs.size(); ++k) {
+      const auto [b, e] = rs[k];
+      const bool whole = b == 0 && e == t_s.size();
       AttitudeRun run;
-      run.t0 = t[k].front();
-      run.t1 = t[k].back();
-      run.spline = AttitudeSpline(t[k], sm[k].x, sm[k].smoothed);
+      run.t0 = t_s[b];
+      run.t1 = t_s[e - 1];
+      std::vector<double> part;  // the run's times when it is not the whole block
+      if (!whole) part = slice(t_s, b, e);
+      run.spline = AttitudeSpline(whole ? t_s : part, sm[k].x, sm[k].smoothed);
       rp.att_runs_.push_back(std::move(run));
       sm[k] = SmoothedAttitudes();
-      std::vector<double>().swap(t[k]);
     }
     s.runs = rp.att_runs_.size();
     return span;

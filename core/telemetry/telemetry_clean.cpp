@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <utility>
 
 namespace vizir {
 namespace {
@@ -14,10 +15,11 @@ std::string fmt(const char* f, double a, double b = 0.0) {
   return buf;
 }
 
-/// Indices of `keep` samples sorted by time (stable), with the out-of-order ones reported.
-std::vector<size_t> sortedIndices(const Telemetry& tm, const std::vector<size_t>& keep,
+/// The indices `keep` (moved in: no copy of a day's indices) sorted by their samples' time
+/// (stable), with the out-of-order ones reported.
+std::vector<size_t> sortedIndices(const Telemetry& tm, std::vector<size_t> keep,
                                   const char* block, std::vector<ReplayEvent>& events) {
-  std::vector<size_t> idx = keep;
+  std::vector<size_t> idx = std::move(keep);
   size_t disorder = 0;
   int first_line = 0;
   double first_t = 0.0;
@@ -40,6 +42,7 @@ std::vector<size_t> sortedIndices(const Telemetry& tm, const std::vector<size_t>
 PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& events) {
   PositionSeries out;
   std::vector<size_t> keep;
+  keep.reserve(tm.samples.size());  // no growth copies
   size_t without_v = 0;
   for (size_t i = 0; i < tm.samples.size(); ++i) {
     const TelemetrySample& s = tm.samples[i];
@@ -58,7 +61,7 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
   out.t_s.reserve(keep.size());  // exact sizes: no growth slack on days of samples
   out.x.reserve(keep.size());
   out.line.reserve(keep.size());
-  for (size_t i : sortedIndices(tm, keep, "position", events)) {
+  for (size_t i : sortedIndices(tm, std::move(keep), "position", events)) {
     const TelemetrySample& s = tm.samples[i];
     if (!out.t_s.empty() && s.t_s - out.t_s.back() < 1e-9) {
       const bool same = (s.r_eci_m - out.x.back().r_m).norm() < 1e-9 &&
@@ -71,7 +74,7 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
       continue;
     }
     out.t_s.push_back(s.t_s);
-    out.x.push_back(StateEci{s.r_eci_m, out.velocity ? s.v_eci_m_s : Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+    out.x.push_back(StateRvEci{s.r_eci_m, out.velocity ? s.v_eci_m_s : Eigen::Vector3d::Zero()});
     out.line.push_back(s.line);
   }
   return out;
@@ -80,6 +83,7 @@ PositionSeries cleanPositions(const Telemetry& tm, std::vector<ReplayEvent>& eve
 AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& events) {
   AttitudeSeries out;
   std::vector<size_t> keep;
+  keep.reserve(tm.samples.size());  // no growth copies
   size_t renormalised = 0, flips = 0;
   for (size_t i = 0; i < tm.samples.size(); ++i) {
     const TelemetrySample& s = tm.samples[i];
@@ -100,7 +104,7 @@ AttitudeSeries cleanAttitudes(const Telemetry& tm, std::vector<ReplayEvent>& eve
   out.t_s.reserve(keep.size());
   out.q_body_from_eci.reserve(keep.size());
   out.line.reserve(keep.size());
-  for (size_t i : sortedIndices(tm, keep, "attitude", events)) {
+  for (size_t i : sortedIndices(tm, std::move(keep), "attitude", events)) {
     const TelemetrySample& s = tm.samples[i];
     Eigen::Quaterniond q = s.q_body_from_eci.normalized();
     if (!out.t_s.empty() && s.t_s - out.t_s.back() < 1e-9) {

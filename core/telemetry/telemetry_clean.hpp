@@ -24,7 +24,7 @@ struct ReplayEvent {
 
 struct PositionSeries {
   std::vector<double> t_s;
-  std::vector<StateEci> x;  ///< r, v (v zero when !velocity)
+  std::vector<StateRvEci> x;  ///< r, v (v zero when !velocity)
   std::vector<int> line;
   bool velocity = true;     ///< every sample has a velocity
 };

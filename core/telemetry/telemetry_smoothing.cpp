@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "core/earth/constants.hpp"
 #include "core/math/mrp_body.hpp"
@@ -47,36 +48,34 @@ void blendSegments(const SlidingFit& fit, size_t n, Eval eval, Blend blend) {
 
 }  // namespace
 
-SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t e,
-                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events,
-                                  const std::function<void(size_t)>& progress) {
-  SmoothedPositions out;
-  out.x.assign(series.x.begin() + static_cast<std::ptrdiff_t>(b),
-               series.x.begin() + static_cast<std::ptrdiff_t>(e));
+bool smoothPositions(PositionSeries& series, size_t b, size_t e, const SmoothingOptions& o,
+                     std::vector<ReplayEvent>& events, const std::function<void(size_t)>& progress) {
   const size_t n = e - b;
   SlidingOptions so;
   so.span_s = o.position_span_s;
-  if (n < static_cast<size_t>(so.minPoints())) return out;
+  if (n < static_cast<size_t>(so.minPoints())) return false;
   std::vector<double> t_copy;
   const std::vector<double>& t = runTimes(series.t_s, b, e, t_copy);
+  // The run's samples: raw until the blend below overwrites them, each once, in increasing
+  // order, from the fits (done first) and that sample's own raw value only.
+  StateRvEci* x = series.x.data() + b;
   const double period = (t.back() - t.front()) / double(n - 1);
-  const double r = out.x[n / 2].r_m.norm();
-  if (std::sqrt(kEarthMu_m3_s2 / (r * r * r)) * period > 0.2) return out;  // too sparse
+  const double r = x[n / 2].r_m.norm();
+  if (std::sqrt(kEarthMu_m3_s2 / (r * r * r)) * period > 0.2) return false;  // too sparse
   const int m = series.velocity ? 6 : 3;
-  const StateEci* raw = series.x.data() + b;  // the run's raw samples (out.x is overwritten)
   // Samples [sb, se) of the run as rows (r, or r and v): built per segment, not kept for all.
   auto rows = [&](size_t sb, size_t se) {
     Eigen::MatrixXd y(static_cast<Eigen::Index>(se - sb), m);
     for (size_t i = sb; i < se; ++i) {
-      y.row(static_cast<Eigen::Index>(i - sb)).head<3>() = raw[i].r_m.transpose();
-      if (m == 6) y.row(static_cast<Eigen::Index>(i - sb)).tail<3>() = raw[i].v_m_s.transpose();
+      y.row(static_cast<Eigen::Index>(i - sb)).head<3>() = x[i].r_m.transpose();
+      if (m == 6) y.row(static_cast<Eigen::Index>(i - sb)).tail<3>() = x[i].v_m_s.transpose();
     }
     return y;
   };
   Eigen::VectorXd sigma(m);
   std::vector<double> channel(n);
   for (int j = 0; j < m; ++j) {
-    for (size_t i = 0; i < n; ++i) channel[i] = j < 3 ? raw[i].r_m[j] : raw[i].v_m_s[j - 3];
+    for (size_t i = 0; i < n; ++i) channel[i] = j < 3 ? x[i].r_m[j] : x[i].v_m_s[j - 3];
     sigma(j) = std::max(noiseSigmaFromDifferences(channel), j < 3 ? 1e-3 : 1e-6);
   }
   std::vector<double>().swap(channel);
@@ -87,24 +86,25 @@ SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t
       },
       sigma, so);
   auto state = [&](const SlidingSegment& seg, size_t i) {
-    if (!seg.smoothed) return raw[i];
+    if (!seg.smoothed) return x[i];  // still raw
     const Eigen::VectorXd p = seg.fit.value(t[i]), d = seg.fit.derivative(t[i]);
-    StateEci s;
-    s.r_m = p.head<3>();
-    s.v_m_s = m == 6 ? Eigen::Vector3d(p.tail<3>()) : Eigen::Vector3d(d.head<3>());
-    return s;
+    return StateRvEci{p.head<3>(), m == 6 ? Eigen::Vector3d(p.tail<3>()) : Eigen::Vector3d(d.head<3>())};
+  };
+  std::map<size_t, double> moved_m;  // the outliers' distances from their smoothed values
+  auto put = [&](size_t i, const StateRvEci& s) {
+    if (fit.outlier[i]) moved_m[i] = (x[i].r_m - s.r_m).norm();
+    x[i] = s;
   };
   blendSegments(
-      fit, n, [&](const SlidingSegment& seg, size_t i) { out.x[i] = state(seg, i); },
+      fit, n, [&](const SlidingSegment& seg, size_t i) { put(i, state(seg, i)); },
       [&](const SlidingSegment& a, const SlidingSegment& c, size_t i, double w) {
-        const StateEci sa = state(a, i), sc = state(c, i);
-        out.x[i].r_m = (1.0 - w) * sa.r_m + w * sc.r_m;
-        out.x[i].v_m_s = (1.0 - w) * sa.v_m_s + w * sc.v_m_s;
+        const StateRvEci sa = state(a, i), sc = state(c, i);
+        put(i, StateRvEci{(1.0 - w) * sa.r_m + w * sc.r_m, (1.0 - w) * sa.v_m_s + w * sc.v_m_s});
       });
-  for (const SlidingSegment& seg : fit.segments) out.smoothed |= seg.smoothed;
-  reportOutliers(
-      fit, t, series.line, b, [&](size_t i) { return (raw[i].r_m - out.x[i].r_m).norm(); }, "position", events);
-  return out;
+  bool smoothed = false;
+  for (const SlidingSegment& seg : fit.segments) smoothed |= seg.smoothed;
+  reportOutliers(fit, t, series.line, b, [&](size_t i) { return moved_m.at(i); }, "position", events);
+  return smoothed;
 }
 
 namespace {

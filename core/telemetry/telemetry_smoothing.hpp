@@ -24,17 +24,12 @@ struct SmoothingOptions {
   double attitude_span_s = 120.0;
 };
 
-/// Smoothed states at the run's samples [b, e) of `series` (velocity from the fit of v, or of
-/// the derivative of r's fit when the series has no velocity). `smoothed` tells if any segment
-/// was smoothed; outliers are appended to `events`. `progress`, when given, is called with the
-/// index (in `series`) the fit has reached, before each segment.
-struct SmoothedPositions {
-  std::vector<StateEci> x;
-  bool smoothed = false;
-};
-SmoothedPositions smoothPositions(const PositionSeries& series, size_t b, size_t e,
-                                  const SmoothingOptions& o, std::vector<ReplayEvent>& events,
-                                  const std::function<void(size_t)>& progress = {});
+/// Smooths the run's samples [b, e) of `series` IN PLACE (r, and v from the fit of v, or of the
+/// derivative of r's fit when the series has no velocity; a day of samples is not copied).
+/// Returns whether any segment was smoothed; outliers are appended to `events`. `progress`,
+/// when given, is called with the index (in `series`) the fit has reached, before each segment.
+bool smoothPositions(PositionSeries& series, size_t b, size_t e, const SmoothingOptions& o,
+                     std::vector<ReplayEvent>& events, const std::function<void(size_t)>& progress = {});
 
 struct SmoothedAttitudes {
   std::vector<AttitudeKinematicState> x;

@@ -22,6 +22,13 @@ StateEci circular(double t) {
   return {kR * (c * e1 + s * e2), kR * n * (-s * e1 + c * e2), Eigen::Vector3d::Zero()};
 }
 
+/// The blend's samples (r, v) of states.
+std::vector<StateRvEci> rv(const std::vector<StateEci>& x) {
+  std::vector<StateRvEci> out;
+  for (const StateEci& s : x) out.push_back({s.r_m, s.v_m_s});
+  return out;
+}
+
 TEST(OrbitBlend, TwoBodyCircularOrbitBetweenSparseSamples) {
   const GravityJ2 two_body{kEarthMu_m3_s2, 0.0, kEarthJ2Radius_m};
   std::vector<double> t;
@@ -30,7 +37,7 @@ TEST(OrbitBlend, TwoBodyCircularOrbitBetweenSparseSamples) {
     t.push_back(1200.0 * k);
     x.push_back(circular(1200.0 * k));
   }
-  const OrbitBlend b(t, x, two_body);
+  const OrbitBlend b(t, rv(x), two_body);
   double worst_r = 0.0, worst_v = 0.0, at_samples = 0.0;
   for (double tt = 0.0; tt <= 6000.0; tt += 37.0) {
     worst_r = std::max(worst_r, (b.at(tt).r_m - circular(tt).r_m).norm());
@@ -69,7 +76,7 @@ TEST(OrbitBlend, J2OrbitFollowsAFineIntegrationWhereACubicDoesNot) {
     t.push_back(k);
     x.push_back(fine[static_cast<size_t>(k)]);
   }
-  const OrbitBlend b(t, x, g);
+  const OrbitBlend b(t, rv(x), g);
   double worst = 0.0, worst_cubic = 0.0;
   for (int k = 0; k <= 3600; k += 10) {
     worst = std::max(worst, (b.at(k).r_m - fine[static_cast<size_t>(k)].r_m).norm());

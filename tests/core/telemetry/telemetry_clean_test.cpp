@@ -66,7 +66,7 @@ TEST(TelemetryClean, AMissingVelocityDropsThemAll) {
   std::vector<ReplayEvent> ev;
   const PositionSeries p = cleanPositions(tm, ev);
   EXPECT_FALSE(p.velocity);
-  for (const StateEci& x : p.x) EXPECT_EQ(x.v_m_s, Eigen::Vector3d::Zero());
+  for (const StateRvEci& x : p.x) EXPECT_EQ(x.v_m_s, Eigen::Vector3d::Zero());
   EXPECT_TRUE(said(ev, "1 sample(s) without velocity"));
 }
 

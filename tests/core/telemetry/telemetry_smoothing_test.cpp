@@ -31,13 +31,13 @@ PositionSeries positions(double step_s, int n, double noise_m, unsigned seed) {
     const double t = step_s * i;
     p.t_s.push_back(t);
     p.x.push_back({circular(t).r_m + noise_m * Eigen::Vector3d(n01(rng), n01(rng), n01(rng)),
-                   Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+                   Eigen::Vector3d::Zero()});
     p.line.push_back(100 + i);
   }
   return p;
 }
 
-double rmsPosition(const PositionSeries& p, const std::vector<StateEci>& x, bool velocity) {
+double rmsPosition(const PositionSeries& p, const std::vector<StateRvEci>& x, bool velocity) {
   double s = 0.0;
   for (size_t i = 0; i < x.size(); ++i)
     s += ((velocity ? x[i].v_m_s : x[i].r_m) - (velocity ? circular(p.t_s[i]).v_m_s : circular(p.t_s[i]).r_m)).squaredNorm();
@@ -47,9 +47,10 @@ double rmsPosition(const PositionSeries& p, const std::vector<StateEci>& x, bool
 TEST(TelemetrySmoothing, NoisyPositionsComeCloserToTheTruth) {
   const PositionSeries p = positions(1.0, 1800, 5.0, 11);
   std::vector<ReplayEvent> ev;
-  const SmoothedPositions s = smoothPositions(p, 0, p.t_s.size(), SmoothingOptions{}, ev);
+  PositionSeries s = p;  // smoothed in place
+  const bool smoothed = smoothPositions(s, 0, s.t_s.size(), SmoothingOptions{}, ev);
   ASSERT_EQ(s.x.size(), p.x.size());
-  EXPECT_TRUE(s.smoothed);
+  EXPECT_TRUE(smoothed);
   const double raw = rmsPosition(p, p.x, false), out = rmsPosition(p, s.x, false);
   const double v = rmsPosition(p, s.x, true);
   std::printf("[ figures ] positions, 5 m noise at 1 Hz: RMS %.2f -> %.2f m, velocity %.3f m/s\n", raw, out, v);
@@ -62,7 +63,8 @@ TEST(TelemetrySmoothing, NoisyPositionsComeCloserToTheTruth) {
 TEST(TelemetrySmoothing, NoiseFreePositionsStayOnTheTruth) {
   const PositionSeries p = positions(1.0, 900, 0.0, 1);
   std::vector<ReplayEvent> ev;
-  const SmoothedPositions s = smoothPositions(p, 0, p.t_s.size(), SmoothingOptions{}, ev);
+  PositionSeries s = p;  // smoothed in place
+  EXPECT_TRUE(smoothPositions(s, 0, s.t_s.size(), SmoothingOptions{}, ev));
   EXPECT_LT(rmsPosition(p, s.x, false), 0.01);
   EXPECT_LT(rmsPosition(p, s.x, true), 1e-3);
   EXPECT_TRUE(ev.empty());
@@ -72,7 +74,8 @@ TEST(TelemetrySmoothing, AnOutlierIsRejectedAndReported) {
   PositionSeries p = positions(1.0, 900, 5.0, 3);
   p.x[400].r_m += Eigen::Vector3d(1000.0, 0, 0);
   std::vector<ReplayEvent> ev;
-  const SmoothedPositions s = smoothPositions(p, 0, p.t_s.size(), SmoothingOptions{}, ev);
+  PositionSeries s = p;  // smoothed in place
+  EXPECT_TRUE(smoothPositions(s, 0, s.t_s.size(), SmoothingOptions{}, ev));
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].t_s, 400.0);
   EXPECT_EQ(ev[0].line, 500);
@@ -83,8 +86,9 @@ TEST(TelemetrySmoothing, AnOutlierIsRejectedAndReported) {
 TEST(TelemetrySmoothing, SparsePositionsAreLeftAlone) {
   const PositionSeries p = positions(300.0, 40, 5.0, 5);  // n T = 0.33 rad > 0.2
   std::vector<ReplayEvent> ev;
-  const SmoothedPositions s = smoothPositions(p, 0, p.t_s.size(), SmoothingOptions{}, ev);
-  EXPECT_FALSE(s.smoothed);
+  PositionSeries s = p;  // smoothed in place
+  const bool smoothed = smoothPositions(s, 0, s.t_s.size(), SmoothingOptions{}, ev);
+  EXPECT_FALSE(smoothed);
   for (size_t i = 0; i < p.x.size(); ++i) EXPECT_EQ(s.x[i].r_m, p.x[i].r_m);
 }
 

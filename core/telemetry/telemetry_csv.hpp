@@ -6,6 +6,7 @@
 // naming the line and the column; "nan" is read and reported later by the replay's checks.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -13,10 +14,19 @@
 
 namespace vizir {
 
+/// How the rows are read: in blocks of whole lines parsed on `threads` threads (<= 0: every
+/// core) and joined in file order (line_blocks.hpp): the same samples, and the same first error
+/// at the same file:line, as one thread reading row after row.
+struct CsvReading {
+  int threads = 0;
+  std::size_t block_bytes = std::size_t{1} << 20;
+};
+
 /// `epoch_utc`: a scenario's epoch (needed to place `t_s` times on the calendar, optional);
 /// with `time_utc` times and no epoch, the first row's time becomes the epoch.
 Telemetry readTelemetryCsv(const std::string& path,
-                           const std::optional<JulianDate2>& epoch_utc = std::nullopt);
+                           const std::optional<JulianDate2>& epoch_utc = std::nullopt,
+                           const CsvReading& reading = {});
 
 /// The CSV text of `tm` (t_s, time_utc when the epoch is known, then the blocks present in any
 /// sample), %.17g numbers, empty fields where a sample lacks a block.

@@ -8,24 +8,27 @@
 #include <vector>
 
 namespace vizir {
+namespace ordered_blocks_detail {
 
-void orderedBlocks(size_t count, int threads, const std::function<void(size_t, std::string&)>& produce,
-                   const std::function<void(const std::string&)>& consume) {
+int threadsFor(size_t count, int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(count, 1)));
+  return static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(count, 1)));
+}
+
+size_t slotsFor(int threads) { return threads == 1 ? 1 : 2 * static_cast<size_t>(threads); }
+
+void schedule(size_t count, int threads, const std::function<void(size_t, size_t)>& produce,
+              const std::function<void(size_t)>& consume) {
   if (threads == 1) {
-    std::string text;
     for (size_t i = 0; i < count; ++i) {
-      text.clear();
-      produce(i, text);
-      consume(text);
+      produce(i, 0);
+      consume(0);
     }
     return;
   }
   // Block i is made in slot i % ring once block i - ring has been consumed. Whichever thread
   // finishes a block consumes every block ready in order, one consumer at a time.
-  const size_t ring = 2 * static_cast<size_t>(threads);
-  std::vector<std::string> slot(ring);
+  const size_t ring = slotsFor(threads);
   std::vector<char> ready(ring, 0);
   std::mutex m;
   std::condition_variable cv;
@@ -45,8 +48,7 @@ void orderedBlocks(size_t count, int threads, const std::function<void(size_t, s
       const size_t i = next++;
       lock.unlock();
       try {
-        slot[i % ring].clear();
-        produce(i, slot[i % ring]);
+        produce(i, i % ring);
       } catch (...) {
         fail(lock);
         return;
@@ -58,7 +60,7 @@ void orderedBlocks(size_t count, int threads, const std::function<void(size_t, s
         const size_t c = consumed;
         lock.unlock();
         try {
-          consume(slot[c % ring]);
+          consume(c % ring);
         } catch (...) {
           fail(lock);
           consuming = false;
@@ -77,6 +79,19 @@ void orderedBlocks(size_t count, int threads, const std::function<void(size_t, s
   work();
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+}
+
+}  // namespace ordered_blocks_detail
+
+void orderedBlocks(size_t count, int threads, const std::function<void(size_t, std::string&)>& produce,
+                   const std::function<void(const std::string&)>& consume) {
+  orderedBlocksOf<std::string>(
+      count, threads,
+      [&](size_t i, std::string& text) {
+        text.clear();
+        produce(i, text);
+      },
+      [&](const std::string& text) { consume(text); });
 }
 
 }  // namespace vizir

@@ -20,6 +20,9 @@ namespace vizir {
 std::string lineBlockText(const std::string& path, std::uint64_t file_bytes, std::uint64_t offset,
                           std::uint64_t block_bytes, std::uint64_t index);
 
+/// The number of '\n' in text (memchr from line to line, not a test per character).
+int countNewlines(std::string_view text);
+
 /// The blocks of `path` (file_bytes long) from byte `offset`, a line start numbered
 /// `first_line`: parse(text, block) on `threads` threads (<= 0: every core; the text is the
 /// block's lines, see lineBlockText), then consume(block, first_line_of_block) in file order.
@@ -36,8 +39,7 @@ void readLineBlocks(const std::string& path, std::uint64_t file_bytes, std::uint
       static_cast<size_t>(count), threads,
       [&](size_t i, Parsed& p) {
         const std::string text = lineBlockText(path, file_bytes, offset, block_bytes, i);
-        p.newlines = 0;
-        for (char c : text) p.newlines += c == '\n' ? 1 : 0;
+        p.newlines = countNewlines(text);
         parse(std::string_view(text), p.block);
       },
       [&](Parsed& p) {

@@ -6,12 +6,18 @@
 //   BM_ReplayCli/DAYS: `vizir-cli replay TM.csv --scenario demo.json --out r.csv` through the
 //     command's own code path (core/telemetry/replay_run.hpp) on a generated telemetry CSV of 1
 //     or 10 days at 1 Hz (with time_utc; the scenario's epoch puts the Sun and Moon columns in).
-//     The goals: 1 day <= 0.5 s, 10 days <= 5 s, time linear in the data.
+//     The goals: 1 day <= 0.5 s, 10 days <= 5 s, time linear in the data. Its counters give it
+//     beside the core figure measured in the same process (the core's work on as many days, run
+//     beforehand): cpu_x_core and wall_x_core, the CLI's process CPU and wall time over the
+//     core's.
 //   BM_ReplayStage/STAGE: the CLI's stages on the one-day file, each alone: 0 reading the CSV,
 //     1 building the replay, 2 sampling it at every output time, 3 writing the rows (text only).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <map>
 
@@ -72,14 +78,34 @@ ReplayRunOptions cliOptions(const std::string& tm_path) {
   return o;
 }
 
+/// Process CPU and wall seconds of f() (the best of `runs`).
+struct Seconds {
+  double cpu_s = 1e300, wall_s = 1e300;
+};
+template <class F>
+Seconds timed(int runs, F&& f) {
+  Seconds best;
+  for (int k = 0; k < runs; ++k) {
+    const std::clock_t c0 = std::clock();
+    const auto w0 = std::chrono::steady_clock::now();
+    f();
+    best.wall_s = std::min(best.wall_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+    best.cpu_s = std::min(best.cpu_s, double(std::clock() - c0) / CLOCKS_PER_SEC);
+  }
+  return best;
+}
+
+/// The core's work on one day in memory: build the replay and sample it at every second.
+void coreOneDay(const Telemetry& tm) {
+  const TelemetryReplay rp = TelemetryReplay::build(tm);
+  double sum = 0.0;
+  for (double t = 0.0; t < 86399.0; t += 1.0) sum += rp.at(t).eci.r_m.x();
+  benchmark::DoNotOptimize(sum);
+}
+
 void BM_ReplayOneDayAt1Hz(benchmark::State& state) {
   const Telemetry tm = daysOfTelemetry(1, std::nullopt);
-  for (auto _ : state) {
-    const TelemetryReplay rp = TelemetryReplay::build(tm);
-    double sum = 0.0;
-    for (double t = 0.0; t < 86399.0; t += 1.0) sum += rp.at(t).eci.r_m.x();
-    benchmark::DoNotOptimize(sum);
-  }
+  for (auto _ : state) coreOneDay(tm);
   state.SetItemsProcessed(state.iterations() * 86400);
 }
 BENCHMARK(BM_ReplayOneDayAt1Hz)->Unit(benchmark::kMillisecond);
@@ -87,11 +113,23 @@ BENCHMARK(BM_ReplayOneDayAt1Hz)->Unit(benchmark::kMillisecond);
 void BM_ReplayCli(benchmark::State& state) {
   const int days = static_cast<int>(state.range(0));
   const ReplayRunOptions o = cliOptions(daysFile(days));
+  static const Seconds core = [] {
+    const Telemetry tm = daysOfTelemetry(1, std::nullopt);
+    return timed(3, [&] { coreOneDay(tm); });
+  }();
   size_t rows = 0;
-  for (auto _ : state) rows = runReplay(o).rows;
+  Seconds cli{0.0, 0.0};
+  for (auto _ : state) {
+    const Seconds one = timed(1, [&] { rows = runReplay(o).rows; });
+    cli.cpu_s += one.cpu_s;
+    cli.wall_s += one.wall_s;
+  }
   std::remove(o.out_path.c_str());
+  const double n = static_cast<double>(state.iterations());
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * rows));
   state.counters["rows"] = static_cast<double>(rows);
+  state.counters["cpu_x_core"] = cli.cpu_s / n / (days * core.cpu_s);
+  state.counters["wall_x_core"] = cli.wall_s / n / (days * core.wall_s);
 }
 BENCHMARK(BM_ReplayCli)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 

@@ -42,6 +42,8 @@ AttitudeSpline::AttitudeSpline(const std::vector<double>& t_s,
     if (s.norm() > 1.0 || last) {
       const Eigen::Vector3d dn = rates_known ? mrp_body::mrpRate(s, samples[k].w_body_eci_rad_s) : endSlope(kt, ks, false);
       if (d0_from_data) d0 = endSlope(kt, ks, true);
+      kt.shrink_to_fit();  // a piece that ends early gives back the room for the rest
+      ks.shrink_to_fit();
       pieces_.emplace_back(std::move(kt), std::move(ks), d0, dn);
       if (last) break;
       const Eigen::Vector3d w = mrp_body::angularVelocityFromMrpRate(s, dn);  // the same rate on both sides

@@ -65,5 +65,28 @@ TEST(OrderedBlocks, TheFirstErrorStopsTheWorkAndReachesTheCaller) {
   }
 }
 
+TEST(OrderedBlocks, AnyBlockTypeInOrderWithItsSlotReused) {
+  for (int threads : {1, 2, 3}) {
+    std::vector<size_t> all;
+    size_t reused = 0;
+    orderedBlocksOf<std::vector<size_t>>(
+        300, threads,
+        [&](size_t i, std::vector<size_t>& block) {
+          if (block.capacity() > 0) ++reused;  // the slot's last block, left for its capacity
+          block.clear();
+          std::string text;
+          makeBlock(i, text);  // uneven work
+          EXPECT_FALSE(text.empty());
+          for (size_t k = 0; k <= i % 4; ++k) block.push_back(10 * i + k);
+        },
+        [&](const std::vector<size_t>& block) { all.insert(all.end(), block.begin(), block.end()); });
+    std::vector<size_t> expected;
+    for (size_t i = 0; i < 300; ++i)
+      for (size_t k = 0; k <= i % 4; ++k) expected.push_back(10 * i + k);
+    EXPECT_EQ(all, expected) << threads << " threads";
+    EXPECT_GT(reused, 0u) << threads << " threads";
+  }
+}
+
 }  // namespace
 }  // namespace vizir

@@ -7,8 +7,8 @@ list(FILTER VIZIR_UI_SOURCES EXCLUDE REGEX "/ui/(platform|render)/")
 # and the guidance worker the model holds) needs Qt Gui only: it is compiled into vizir_render, so
 # that vizir-cli links no Widgets (ctest layers.cli_links_no_widgets).
 set(VIZIR_RENDER_MAP_SOURCES "")
-foreach(f map/map_model map/map_painter map/map_view map/targets_layer targets/target_verdicts document/route_points worker/guidance_worker
-          worker/mission_computation)
+foreach(f map/map_model map/map_painter map/map_view map/targets_layer targets/target_verdicts
+          document/route_points worker/guidance_worker worker/mission_computation)
   list(APPEND VIZIR_RENDER_MAP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f}.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/${f}.hpp)
 endforeach()

@@ -58,7 +58,13 @@ INSTANTIATE_TEST_SUITE_P(Grids, SamplingGrid,
                          ::testing::Values(Grid{0.01, 0.1, ""}, Grid{0.025, 0.1, ""}, Grid{0.1, 0.1, ""},
                                            Grid{0.2, 0.1, "/simulation/step_s"},
                                            Grid{0.03, 0.1, "/controller/period_s"},
-                                           Grid{0.3, 0.5, "/controller/period_s"}));
+                                           Grid{0.3, 0.5, "/controller/period_s"}),
+                         [](const ::testing::TestParamInfo<Grid>& i) {  // "step_0_03_period_0_1"
+                           std::string n = "step_" + std::to_string(i.param.step_s) + "_period_" +
+                                           std::to_string(i.param.period_s);
+                           for (char& c : n) c = c == '.' ? '_' : c;
+                           return n;
+                         });
 
 TEST(SamplingRule, NonPositiveAndNotFiniteAreTheChecksOwn) {
   EXPECT_EQ(samplingProblem(-0.01, 0.1)->code, DiagnosticCode::NotPositive);

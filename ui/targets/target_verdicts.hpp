@@ -8,7 +8,7 @@
 #include <QString>
 #include <vector>
 
-#include "ui/targets/targets_session.hpp"
+#include "ui/targets/targets_run.hpp"
 
 namespace vizir::ui {
 

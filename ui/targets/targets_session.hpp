@@ -6,29 +6,12 @@
 #pragma once
 
 #include <QObject>
-#include <memory>
-#include <optional>
-#include <vector>
 
-#include "core/mission/mission.hpp"
-#include "core/opportunity/opportunities.hpp"
-#include "core/opportunity/target_plan.hpp"
+#include "ui/targets/targets_run.hpp"
 
 namespace vizir::ui {
 
 class BackgroundJob;
-
-/// One computation's inputs and results.
-struct TargetsRun {
-  Mission mission;  ///< as it was when asked for (its targets are the ones computed)
-  double t0_s = 0.0, t1_s = 0.0;
-  std::vector<Opportunity> opportunities;
-  std::optional<TargetPlan> plan;  ///< a Plan (its opportunities are `opportunities`)
-
-  const std::vector<TargetSpec>& targets() const { return mission.targets; }
-};
-
-using TargetsRunPtr = std::shared_ptr<const TargetsRun>;
 
 class TargetsSession : public QObject {
   Q_OBJECT

@@ -7,19 +7,16 @@
 #include <GeographicLib/GeodesicLine.hpp>
 
 #include "core/earth/constants.hpp"
+#include "core/earth/ellipsoid_normal.hpp"
 #include "core/earth/sun.hpp"
+#include "core/imaging/visibility_rule.hpp"
 
 namespace vizir {
 namespace {
 
-Eigen::Vector3d normalAt(const LatLonDeg& p) {
-  const double lat = p.lat_deg * kDegToRad, lon = p.lon_deg * kDegToRad;
-  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
-}
-
-double offNadirDeg(const Eigen::Vector3d& r, const Eigen::Vector3d& p) {
-  const double c = -(p - r).normalized().dot(r.normalized());
-  return std::acos(std::clamp(c, -1.0, 1.0)) / kDegToRad;
+/// The Sun's elevation over the horizon of the unit normal n, deg.
+double sunElevationDeg(const Eigen::Vector3d& sun_ecef, const Eigen::Vector3d& n) {
+  return std::asin(std::clamp(sun_ecef.dot(n), -1.0, 1.0)) / kDegToRad;
 }
 
 /// The polygon's vertices with points along each edge's geodesic (closing edge included), at
@@ -51,7 +48,7 @@ TargetSight::TargetSight(const Ellipsoid& earth, const TargetSpec& target) {
       target.kind == TargetKind::Point ? corners : densified(earth, corners, kEdgeSpacing_m);
   for (const LatLonDeg& p : pts) {
     points_.push_back(earth.toEcef_m({p.lat_deg * kDegToRad, p.lon_deg * kDegToRad, 0.0}));
-    normals_.push_back(normalAt(p));
+    normals_.push_back(ellipsoidNormalEcef(p.lat_deg * kDegToRad, p.lon_deg * kDegToRad));
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const LatLonDeg& p : corners)
@@ -59,7 +56,7 @@ TargetSight::TargetSight(const Ellipsoid& earth, const TargetSpec& target) {
   // The centre: the point itself, or the area's vertices' mean direction on the ellipsoid.
   const Geodetic g = earth.toGeodetic(sum.normalized() * earth.a_m());
   centre_ = earth.toEcef_m({g.lat_rad, g.lon_rad, 0.0});
-  centre_normal_ = normalAt({g.lat_rad / kDegToRad, g.lon_rad / kDegToRad});
+  centre_normal_ = ellipsoidNormalEcef(g.lat_rad, g.lon_rad);
   centre_dir_ = centre_.normalized();
 }
 
@@ -67,8 +64,9 @@ double TargetSight::worstOffNadirDeg(const SpacecraftSample& sc) const {
   const Eigen::Vector3d& r = sc.ecef.r_m;
   double worst = 0.0;
   for (size_t i = 0; i < points_.size(); ++i) {
-    if ((r - points_[i]).dot(normals_[i]) <= 0.0) return 180.0;
-    worst = std::max(worst, offNadirDeg(r, points_[i]));
+    const Eigen::Vector3d sight = points_[i] - r;
+    if (!sightEntersSurface(sight, normals_[i])) return 180.0;
+    worst = std::max(worst, offNadirAngle_rad(sight.normalized(), r) / kDegToRad);
   }
   return worst;
 }
@@ -76,12 +74,12 @@ double TargetSight::worstOffNadirDeg(const SpacecraftSample& sc) const {
 double TargetSight::lowestSunElevationDeg(const Eigen::Vector3d& sun_ecef) const {
   double lowest = 90.0;
   for (const Eigen::Vector3d& n : normals_)
-    lowest = std::min(lowest, std::asin(std::clamp(sun_ecef.dot(n), -1.0, 1.0)) / kDegToRad);
+    lowest = std::min(lowest, sunElevationDeg(sun_ecef, n));
   return lowest;
 }
 
 double TargetSight::centreSunElevationDeg(const Eigen::Vector3d& sun_ecef) const {
-  return std::asin(std::clamp(sun_ecef.dot(centre_normal_), -1.0, 1.0)) / kDegToRad;
+  return sunElevationDeg(sun_ecef, centre_normal_);
 }
 
 double TargetSight::centralAngle_rad(const SpacecraftSample& sc) const {

@@ -8,8 +8,9 @@
 // a Sun limit at or below the horizon, geodetic normals, geodesics) and its centre (from the
 // vertices). At an instant:
 //  - off-nadir angle of a point: the angle at the spacecraft between the geocentric nadir -r and
-//    the sight P - r (guidance.csv's off_nadir_deg; route_visibility.hpp's lookAt);
-//  - above the horizon: (r - P) . n > 0, n the ellipsoid normal at P;
+//    the sight P - r (guidance.csv's off_nadir_deg; the one visibility rule,
+//    core/imaging/visibility_rule.hpp);
+//  - above the horizon: the sight enters the surface, (P - r) . n < 0, n the ellipsoid normal at P;
 //  - Sun elevation: asin(s . n), s the geocentric Sun direction (core/earth/sun.hpp, ERFA's
 //    eraEpv00) in ECEF; the parallax of the Sun seen from the surface (R / 1 AU = 4e-5 rad) is
 //    neglected;

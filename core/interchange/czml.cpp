@@ -26,6 +26,15 @@ Json degrees(const std::vector<GeoTimePoint>& pts, double h_m) {
   return out;
 }
 
+/// A line on the ground through `pts` (geodesic arcs between them), `width` pixels wide.
+Json groundPolyline(const std::vector<GeoTimePoint>& pts, int width, const Json& material) {
+  return {{"positions", {{"cartographicDegrees", degrees(pts, 0.0)}}},
+          {"width", width},
+          {"arcType", "GEODESIC"},
+          {"clampToGround", true},
+          {"material", material}};
+}
+
 std::string interval(const MissionScene& s, double t0_s, double t1_s) {
   return sceneUtc(s, t0_s) + "/" + sceneUtc(s, t1_s);
 }
@@ -78,12 +87,7 @@ std::string czmlDocument(const MissionScene& s) {
 
   doc.push_back({{"id", "ground_track"},
                  {"name", "Ground track"},
-                 {"polyline",
-                  {{"positions", {{"cartographicDegrees", degrees(s.ground_track, 0.0)}}},
-                   {"width", 1},
-                   {"arcType", "GEODESIC"},
-                   {"clampToGround", true},
-                   {"material", solid({255, 255, 255, 140})}}}});
+                 {"polyline", groundPolyline(s.ground_track, 1, solid({255, 255, 255, 140}))}});
 
   for (const RouteScene& r : s.routes) {
     const std::string id = "route_" + std::to_string(r.route_index);
@@ -95,12 +99,7 @@ std::string czmlDocument(const MissionScene& s) {
     doc.push_back({{"id", id},
                    {"name", r.label()},
                    {"description", description},
-                   {"polyline",
-                    {{"positions", {{"cartographicDegrees", degrees(r.trace, 0.0)}}},
-                     {"width", 3},
-                     {"arcType", "GEODESIC"},
-                     {"clampToGround", true},
-                     {"material", solid({0, 200, 255, 255})}}}});
+                   {"polyline", groundPolyline(r.trace, 3, solid({0, 200, 255, 255}))}});
     for (size_t k = 0; k < r.swath.size(); ++k) {
       const SwathChunk& c = r.swath[k];
       std::vector<GeoTimePoint> ring = c.left;
@@ -129,12 +128,8 @@ std::string czmlDocument(const MissionScene& s) {
                    {"name", "Slew " + std::to_string(k)},
                    {"description", text},
                    {"availability", interval(s, sl.t0_s, sl.t1_s)},
-                   {"polyline",
-                    {{"positions", {{"cartographicDegrees", degrees(sl.sub_satellite, 0.0)}}},
-                     {"width", 2},
-                     {"arcType", "GEODESIC"},
-                     {"clampToGround", true},
-                     {"material", {{"polylineDash", {{"color", {{"rgba", {255, 140, 0, 255}}}}}}}}}}});
+                   {"polyline", groundPolyline(sl.sub_satellite, 2,
+                                               {{"polylineDash", {{"color", {{"rgba", {255, 140, 0, 255}}}}}}})}});
   }
   // One packet a line: small, and a reader can still see the structure.
   std::string text = "[\n";
